@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.25)
+project(sedem VERSION 0.1.0 LANGUAGES C CXX)
+
+# sedem: a 2D discrete element library for sediment mechanics, behind a stable C ABI.
+set(SEDEM_SOVERSION 1)  # = SEDEM_ABI_VERSION in include/sedem/sedem.h
+
+option(SEDEM_BUILD_TESTS "Build the test suites" ON)
+option(SEDEM_BUILD_EXAMPLES "Build the example programs" ON)
+option(SEDEM_BUILD_BENCH "Build the benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+include(GNUInstallDirs)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# The C++ core: internal, linked into the shared library and into the C++ tests.
+add_library(sedem_core STATIC
+  lib/core/simulation.cpp
+  lib/core/stepper.cpp)
+target_include_directories(sedem_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(sedem_core PUBLIC OpenMP::OpenMP_CXX)
+target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas)
+
+# The installed shared library: only sedem_* symbols are exported (visibility + version script).
+add_library(sedem SHARED lib/capi/capi.cpp)
+target_link_libraries(sedem PRIVATE sedem_core)
+target_include_directories(sedem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(sedem PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${SEDEM_SOVERSION})
+target_link_options(sedem PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lib/capi/sedem.map"
+                                  "LINKER:--no-undefined")
+set_property(TARGET sedem APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/capi/sedem.map)
+add_library(sedem::sedem ALIAS sedem)
+
+# Install: library, header, CMake package, pkg-config file.
+install(TARGETS sedem EXPORT sedemTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/sedem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sedemTargets NAMESPACE sedem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sedem)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/sedemConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sedemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sedem)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sedemConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sedemConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sedem)
+configure_file(cmake/sedem.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(SEDEM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SEDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SEDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

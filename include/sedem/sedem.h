@@ -1,0 +1,296 @@
+/*
+ * sedem.h — the C interface of sedem, a 2D discrete element library for sediment mechanics.
+ *
+ * This header is the only installed API. It is C99 and carries no C++ types.
+ *
+ * Conventions (read once, they hold for every call):
+ *  - Units are SI throughout. The model is 2D and per metre of thickness: masses are
+ *    kg per metre (mass = density * pi * r^2 with density in kg/m^3), stiffnesses N/m per metre,
+ *    forces N per metre, energies J per metre.
+ *  - Every call returns a sedem_status. On failure the simulator is left exactly as it was and
+ *    sedem_last_error(sim) describes what was wrong. Calls that have no handle yet (sedem_create)
+ *    or were given a NULL handle leave their message in sedem_last_error(NULL), which is
+ *    per thread.
+ *  - Buffers are owned by the caller and passed with their length in elements. A buffer that is
+ *    too short is an error (SEDEM_ERR_BUFFER_TOO_SMALL); the call writes nothing to it and
+ *    reports the length it needs through its *needed argument, so a caller can pass a NULL buffer
+ *    of length 0 to ask for the size.
+ *  - Option structs begin with their own size in bytes; initialise them with the matching
+ *    *_init() function, which sets that field and documented defaults, so fields added in later
+ *    versions never break a compiled caller.
+ *  - Discs are identified by ids (uint64) that sedem assigns in increasing order and never reuses.
+ *    Bulk queries return discs in ascending id order.
+ *  - A handle is not thread-safe: use one simulator from one thread at a time. sedem itself runs
+ *    its loops in parallel with OpenMP on the thread count given at creation.
+ */
+#ifndef SEDEM_H
+#define SEDEM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#  define SEDEM_API __declspec(dllexport)
+#elif defined(__GNUC__)
+#  define SEDEM_API __attribute__((visibility("default")))
+#else
+#  define SEDEM_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ABI version: bumped only if a released signature or struct layout had to change incompatibly
+ * (which the project's rules forbid; new functions are added instead). Matches the SONAME. */
+#define SEDEM_ABI_VERSION 1
+#define SEDEM_VERSION_MAJOR 0
+#define SEDEM_VERSION_MINOR 1
+#define SEDEM_VERSION_PATCH 0
+
+/* ---------------------------------------------------------------------------------------------
+ * Status codes
+ * ------------------------------------------------------------------------------------------- */
+typedef enum sedem_status {
+    SEDEM_OK = 0,
+    SEDEM_ERR_NULL_ARGUMENT = 1,     /* a required pointer was NULL */
+    SEDEM_ERR_INVALID_ARGUMENT = 2,  /* NaN/Inf, out of range, zero/negative where positive needed */
+    SEDEM_ERR_UNKNOWN_ID = 3,        /* material, body or disc id that does not exist */
+    SEDEM_ERR_BUFFER_TOO_SMALL = 4,  /* caller buffer shorter than needed; see *needed */
+    SEDEM_ERR_WRONG_ORDER = 5,       /* call not allowed in the simulator's current state */
+    SEDEM_ERR_UNSTABLE_TIME_STEP = 6,/* time step above the stability limit (message gives it) */
+    SEDEM_ERR_EFFECT_OFF = 7,        /* quantity belongs to an effect this simulator does not run */
+    SEDEM_ERR_OUT_OF_MEMORY = 8,
+    SEDEM_ERR_INTERNAL = 9
+} sedem_status;
+
+/* Opaque simulator handle. */
+typedef struct sedem_sim sedem_sim;
+
+/* Human-readable message of the last failed call on sim (or, for sim == NULL, of the last failed
+ * call on this thread that had no valid handle). Never NULL; "" if nothing failed yet. The string
+ * is owned by sedem and valid until the next call on the same handle. */
+SEDEM_API const char *sedem_last_error(const sedem_sim *sim);
+
+/* Short name of a status code, e.g. "SEDEM_ERR_UNKNOWN_ID". Never NULL. */
+SEDEM_API const char *sedem_status_name(sedem_status status);
+
+/* Library version "MAJOR.MINOR.PATCH" (static string) and ABI version number. */
+SEDEM_API const char *sedem_version_string(void);
+SEDEM_API int sedem_abi_version(void);
+
+/* ---------------------------------------------------------------------------------------------
+ * Effects: the physics a simulator runs. Chosen once at creation; the stepping loop is compiled
+ * for exactly this set, so an effect that is off costs no time and allocates no memory.
+ * ------------------------------------------------------------------------------------------- */
+typedef enum sedem_effect {
+    /* Discs rotate: angle, angular velocity and torque are kept, the moment of inertia is
+     * m r^2 / 2, tangential forces make torques. Off (the paper's default): discs only translate. */
+    SEDEM_EFFECT_ROTATION = 1u << 0,
+    /* Linear normal dashpot in parallel with the normal spring, strength given per material as a
+     * damping ratio. */
+    SEDEM_EFFECT_NORMAL_DASHPOT = 1u << 1,
+    /* Global viscous damping F = -nu v on every disc (paper eq. 4); nu in sedem_options. */
+    SEDEM_EFFECT_VISCOUS_DAMPING = 1u << 2,
+    /* Bodies may move (prescribed translation/rotation). Off: all boundaries are fixed and
+     * sedem_set_body_motion is refused. */
+    SEDEM_EFFECT_BODY_MOTION = 1u << 3,
+    /* Dissipated-energy accounting (viscous, dashpot and frictional slip work), 1 double per disc
+     * and per neighbour pair. Off: sedem_diagnostics reports dissipated energy as not tracked. */
+    SEDEM_EFFECT_ENERGY_TRACKING = 1u << 4
+} sedem_effect;
+
+/* ---------------------------------------------------------------------------------------------
+ * Creation
+ * ------------------------------------------------------------------------------------------- */
+typedef struct sedem_options {
+    size_t struct_size;        /* sizeof(sedem_options); set by sedem_options_init */
+    uint32_t effects;          /* OR of sedem_effect; default SEDEM_EFFECT_VISCOUS_DAMPING */
+    int threads;               /* OpenMP threads for this simulator; 0 = OpenMP's default */
+    double domain_min[2];      /* domain box lower corner (m); discs leaving the box are removed */
+    double domain_max[2];      /* domain box upper corner (m); default box is [-1e4,1e4]^2 */
+    double gravity[2];         /* gravitational acceleration (m/s^2); default (0, -9.81) */
+    double viscous_damping;    /* nu (kg/s per metre of thickness) for VISCOUS_DAMPING; default 0 */
+    double neighbour_skin;     /* Verlet skin (m); 0 = automatic: 0.2 x mean disc diameter at the
+                                  first list build (the LAMMPS peer scene's choice); default 0 */
+    double time_step_safety;   /* automatic dt = safety * sqrt(m_min / k_max); default 0.1 */
+} sedem_options;
+
+SEDEM_API void sedem_options_init(sedem_options *options);
+
+/* Create a simulator. options may be NULL for all defaults. On failure *sim is set to NULL and
+ * the message is in sedem_last_error(NULL). */
+SEDEM_API sedem_status sedem_create(const sedem_options *options, sedem_sim **sim);
+
+/* Destroy a simulator (NULL is allowed and does nothing). */
+SEDEM_API void sedem_destroy(sedem_sim *sim);
+
+/* The effects this simulator runs (OR of sedem_effect). */
+SEDEM_API sedem_status sedem_get_effects(const sedem_sim *sim, uint32_t *effects);
+
+/* ---------------------------------------------------------------------------------------------
+ * Materials
+ *
+ * Contact parameters between two different materials a and b (documented mixing rule):
+ *   normal and shear stiffness: harmonic mean 2 k_a k_b / (k_a + k_b) (springs in series, scaled
+ *     so that identical materials keep their own value);
+ *   friction: the smaller of the two (the weaker surface controls sliding);
+ *   normal damping ratio: arithmetic mean.
+ * Disc-boundary contacts use the disc material's stiffnesses and damping ratio and the body's
+ * friction coefficient.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct sedem_material {
+    size_t struct_size;            /* sizeof(sedem_material); set by sedem_material_init */
+    double density;                /* kg/m^3; default 2200 (the paper's sediment) */
+    double normal_stiffness;       /* K_n, N/m per metre; default 1e10 */
+    double shear_stiffness;        /* K_s, N/m per metre; default 2/7 * 1e10 */
+    double friction;               /* Coulomb coefficient mu >= 0; default 0.5 */
+    double normal_damping_ratio;   /* zeta in [0, 1) for NORMAL_DASHPOT; default 0 */
+} sedem_material;
+
+SEDEM_API void sedem_material_init(sedem_material *material);
+
+/* Add a material; its id (0, 1, 2, ... in order of addition) is written to *material_id. */
+SEDEM_API sedem_status sedem_add_material(sedem_sim *sim, const sedem_material *material,
+                                          int32_t *material_id);
+
+SEDEM_API sedem_status sedem_get_material_count(const sedem_sim *sim, int32_t *count);
+
+/* ---------------------------------------------------------------------------------------------
+ * Rigid boundaries: line segments with rounded (zero-radius) end caps, grouped into bodies.
+ * Segments are two-sided. A disc keeps the side of a segment it first touched for as long as the
+ * contact lasts, so it is pushed back out even if its centre crosses the segment line.
+ * Segments added as one polyline share vertices, and a disc touching a shared vertex feels it once.
+ * ------------------------------------------------------------------------------------------- */
+
+/* Add a body with its own friction coefficient (>= 0; 0 is a frictionless base). It starts at
+ * rest; its id (0, 1, ...) is written to *body_id. */
+SEDEM_API sedem_status sedem_add_body(sedem_sim *sim, double friction, int32_t *body_id);
+
+/* Add a polyline of n_points >= 2 vertices xy[2*n_points] (m, in the body's current position)
+ * to a body, as n_points-1 connected segments (n_points if closed != 0). The index of its first
+ * segment is written to *first_segment (may be NULL). */
+SEDEM_API sedem_status sedem_add_polyline(sedem_sim *sim, int32_t body_id, const double *xy,
+                                          size_t n_points, int closed, int32_t *first_segment);
+
+/* Prescribed rigid motion of a body from now on: translation velocity (m/s) and rotation rate
+ * omega (rad/s, counter-clockwise positive) about a pivot given in current coordinates (m); the
+ * pivot moves with the translation. Needs SEDEM_EFFECT_BODY_MOTION. */
+SEDEM_API sedem_status sedem_set_body_motion(sedem_sim *sim, int32_t body_id,
+                                             const double velocity[2], double omega,
+                                             const double pivot[2]);
+
+SEDEM_API sedem_status sedem_get_body_count(const sedem_sim *sim, int32_t *count);
+SEDEM_API sedem_status sedem_get_segment_count(const sedem_sim *sim, size_t *count);
+
+/* Current endpoints of every segment, as x0 y0 x1 y1 per segment (4*count doubles, m). */
+SEDEM_API sedem_status sedem_get_segments(const sedem_sim *sim, double *xyxy, size_t length,
+                                          size_t *needed);
+
+/* Rotation angle (rad) and pivot position (m) of a body now, relative to when it was added. */
+SEDEM_API sedem_status sedem_get_body_pose(const sedem_sim *sim, int32_t body_id,
+                                           double *angle, double offset[2]);
+
+/* ---------------------------------------------------------------------------------------------
+ * Discs
+ * ------------------------------------------------------------------------------------------- */
+
+/* Add n discs: centres xy[2n] (m), radii[n] (m, > 0), material ids[n]; velocities vxy[2n] (m/s)
+ * may be NULL for rest. Discs must lie inside the domain box. Their creation time is the current
+ * model time. The assigned ids are written to ids[n] when ids is not NULL. With an explicit time
+ * step, a disc light enough to make it unstable is refused (SEDEM_ERR_UNSTABLE_TIME_STEP). */
+SEDEM_API sedem_status sedem_add_discs(sedem_sim *sim, size_t n, const double *xy,
+                                       const double *radii, const int32_t *materials,
+                                       const double *vxy, uint64_t *ids);
+
+/* Remove n discs by id. Unknown or repeated ids are an error and nothing is removed. */
+SEDEM_API sedem_status sedem_remove_discs(sedem_sim *sim, size_t n, const uint64_t *ids);
+
+/* Number of discs now, and number removed so far because they left the domain box. */
+SEDEM_API sedem_status sedem_get_disc_count(const sedem_sim *sim, size_t *count);
+SEDEM_API sedem_status sedem_get_lost_count(const sedem_sim *sim, uint64_t *count);
+
+typedef enum sedem_field {
+    SEDEM_FIELD_POSITION = 0,          /* 2 per disc, x y (m) */
+    SEDEM_FIELD_VELOCITY = 1,          /* 2 per disc (m/s) */
+    SEDEM_FIELD_FORCE = 2,             /* 2 per disc, total force of the last step (N per m) */
+    SEDEM_FIELD_RADIUS = 3,            /* 1 per disc (m) */
+    SEDEM_FIELD_MASS = 4,              /* 1 per disc (kg per m) */
+    SEDEM_FIELD_CREATION_TIME = 5,     /* 1 per disc, model time of addition (s) */
+    SEDEM_FIELD_ANGLE = 6,             /* 1 per disc (rad); needs ROTATION */
+    SEDEM_FIELD_ANGULAR_VELOCITY = 7,  /* 1 per disc (rad/s); needs ROTATION */
+    SEDEM_FIELD_TORQUE = 8             /* 1 per disc (N m per m); needs ROTATION */
+} sedem_field;
+
+/* Doubles per disc in a field (1 or 2), or 0 for an unknown field. */
+SEDEM_API int sedem_field_components(sedem_field field);
+
+/* Copy a field of every disc, ascending id order, into out[length]. *needed = count*components. */
+SEDEM_API sedem_status sedem_get_field(const sedem_sim *sim, sedem_field field, double *out,
+                                       size_t length, size_t *needed);
+
+/* Ids and material ids of every disc, ascending id order. */
+SEDEM_API sedem_status sedem_get_ids(const sedem_sim *sim, uint64_t *out, size_t length,
+                                     size_t *needed);
+SEDEM_API sedem_status sedem_get_materials(const sedem_sim *sim, int32_t *out, size_t length,
+                                           size_t *needed);
+
+/* ---------------------------------------------------------------------------------------------
+ * Time stepping
+ *
+ * Velocity Verlet. The stability limit of one linear contact is omega dt < 2; sedem bounds omega
+ * by the stiffest contact and the lightest disc:
+ *   omega_max^2 = 2 max(K_n, c K_s) / m_min,  c = 3 with rotation, 1 without,
+ * and refuses any time step above 2 / omega_max. The automatic time step (used until
+ * sedem_set_time_step is called) is time_step_safety * sqrt(m_min / max(K_n, c K_s)), default
+ * 0.1, i.e. 0.071 of the single-contact limit, because a packing's highest mode is stiffer than one
+ * contact. It follows the discs present and needs at least one disc and one material.
+ * ------------------------------------------------------------------------------------------- */
+
+/* Set an explicit time step (s). Refused above the current limit. dt = 0 returns to automatic. */
+SEDEM_API sedem_status sedem_set_time_step(sedem_sim *sim, double dt);
+
+/* Time step in use (s) and the stability limit 2/omega_max (s) for the discs present
+ * (SEDEM_ERR_WRONG_ORDER when there are no discs yet). */
+SEDEM_API sedem_status sedem_get_time_step(const sedem_sim *sim, double *dt);
+SEDEM_API sedem_status sedem_get_time_step_limit(const sedem_sim *sim, double *dt_limit);
+
+/* Advance n steps of the current time step. */
+SEDEM_API sedem_status sedem_step(sedem_sim *sim, uint64_t n);
+
+/* Advance by a model time (s) > 0, landing exactly on now + duration: full steps, then one
+ * shorter step for the remainder. */
+SEDEM_API sedem_status sedem_advance(sedem_sim *sim, double duration);
+
+/* Model time (s) and steps taken. */
+SEDEM_API sedem_status sedem_get_time(const sedem_sim *sim, double *time);
+SEDEM_API sedem_status sedem_get_step_count(const sedem_sim *sim, uint64_t *steps);
+
+/* ---------------------------------------------------------------------------------------------
+ * Diagnostics
+ * ------------------------------------------------------------------------------------------- */
+typedef struct sedem_diagnostics {
+    size_t struct_size;             /* sizeof(sedem_diagnostics); set by sedem_diagnostics_init */
+    double kinetic_energy;          /* translational + rotational (J per m) */
+    double elastic_energy;          /* normal 1/2 K_n d^2 + tangential 1/2 F_s^2/K_s, all contacts */
+    double gravitational_energy;    /* -sum m g.x, relative to the origin (J per m) */
+    double dissipated_energy;       /* viscous + dashpot + slip work since creation, or NaN when
+                                       dissipation_tracked == 0 */
+    int dissipation_tracked;        /* 1 with SEDEM_EFFECT_ENERGY_TRACKING */
+    uint64_t contact_count;         /* disc-disc contacts (overlapping pairs) */
+    uint64_t boundary_contact_count;/* disc-segment contacts */
+    double max_overlap_ratio;       /* max over contacts of overlap / radius of the smaller disc */
+    uint64_t neighbour_rebuilds;    /* Verlet list rebuilds so far */
+    size_t memory_bytes;            /* bytes held by particle, contact and boundary storage */
+} sedem_diagnostics;
+
+SEDEM_API void sedem_diagnostics_init(sedem_diagnostics *diagnostics);
+
+/* Diagnostics of the current state (from the forces of the last step). */
+SEDEM_API sedem_status sedem_get_diagnostics(const sedem_sim *sim, sedem_diagnostics *diagnostics);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SEDEM_H */

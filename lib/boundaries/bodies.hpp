@@ -1,0 +1,111 @@
+// Rigid boundaries: line segments (rounded zero-radius end caps) grouped into bodies. Each body
+// has a prescribed rigid motion: translation velocity and rotation rate about a pivot that moves
+// with the translation. Segment endpoints are recomputed from reference coordinates and the body
+// pose every step, so rotation does not accumulate rounding drift in the geometry.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sedem {
+
+struct Body {
+    double friction = 0.5;
+    // Motion (constant until changed).
+    double vx = 0.0, vy = 0.0, omega = 0.0;
+    // Pose: rotation angle since the reference and the pivot's current and reference positions.
+    double angle = 0.0;
+    double pivot_x = 0.0, pivot_y = 0.0;        // current (m)
+    double pivot_ref_x = 0.0, pivot_ref_y = 0.0;  // where the pivot was at angle 0 (m)
+    bool moving() const { return vx != 0.0 || vy != 0.0 || omega != 0.0; }
+};
+
+struct Segments {
+    // Current endpoints a=(ax,ay), b=(bx,by); reference endpoints at the body's zero pose.
+    std::vector<double> ax, ay, bx, by;
+    std::vector<double> ref_ax, ref_ay, ref_bx, ref_by;
+    std::vector<std::int32_t> body;
+    // Connected neighbours in a polyline (-1: free end). prev shares our a, next shares our b.
+    std::vector<std::int32_t> prev, next;
+    // Displacement of each endpoint since the last neighbour-list build (max of the two ends).
+    std::vector<double> ax_built, ay_built, bx_built, by_built;
+
+    std::size_t size() const { return ax.size(); }
+
+    void push(std::int32_t b, double x0, double y0, double x1, double y1, std::int32_t p,
+              std::int32_t n, const Body &bd) {
+        ax.push_back(x0); ay.push_back(y0); bx.push_back(x1); by.push_back(y1);
+        // Reference coordinates: undo the body's current pose.
+        double rx0, ry0, rx1, ry1;
+        to_reference(bd, x0, y0, rx0, ry0);
+        to_reference(bd, x1, y1, rx1, ry1);
+        ref_ax.push_back(rx0); ref_ay.push_back(ry0); ref_bx.push_back(rx1); ref_by.push_back(ry1);
+        body.push_back(b); prev.push_back(p); next.push_back(n);
+        ax_built.push_back(x0); ay_built.push_back(y0); bx_built.push_back(x1); by_built.push_back(y1);
+    }
+
+    static void to_reference(const Body &bd, double x, double y, double &rx, double &ry) {
+        const double c = std::cos(bd.angle), s = std::sin(bd.angle);
+        const double dx = x - bd.pivot_x, dy = y - bd.pivot_y;
+        rx = bd.pivot_ref_x + c * dx + s * dy;
+        ry = bd.pivot_ref_y - s * dx + c * dy;
+    }
+    static void from_reference(const Body &bd, double rx, double ry, double &x, double &y) {
+        const double c = std::cos(bd.angle), s = std::sin(bd.angle);
+        const double dx = rx - bd.pivot_ref_x, dy = ry - bd.pivot_ref_y;
+        x = bd.pivot_x + c * dx - s * dy;
+        y = bd.pivot_y + s * dx + c * dy;
+    }
+
+    // Advance every moving body by dt and place its segments.
+    void advance(std::vector<Body> &bodies, double dt) {
+        for (auto &bd : bodies) {
+            if (!bd.moving()) continue;
+            bd.angle += bd.omega * dt;
+            bd.pivot_x += bd.vx * dt;
+            bd.pivot_y += bd.vy * dt;
+        }
+        for (std::size_t s = 0; s < size(); ++s) {
+            const Body &bd = bodies[body[s]];
+            if (!bd.moving()) continue;
+            from_reference(bd, ref_ax[s], ref_ay[s], ax[s], ay[s]);
+            from_reference(bd, ref_bx[s], ref_by[s], bx[s], by[s]);
+        }
+    }
+
+    // Largest endpoint displacement since the last list build (rigid motion: the largest
+    // displacement along a segment is at one of its ends).
+    double max_displacement() const {
+        double m2 = 0.0;
+        for (std::size_t s = 0; s < size(); ++s) {
+            const double da = (ax[s] - ax_built[s]) * (ax[s] - ax_built[s]) + (ay[s] - ay_built[s]) * (ay[s] - ay_built[s]);
+            const double db = (bx[s] - bx_built[s]) * (bx[s] - bx_built[s]) + (by[s] - by_built[s]) * (by[s] - by_built[s]);
+            m2 = std::fmax(m2, std::fmax(da, db));
+        }
+        return std::sqrt(m2);
+    }
+    void mark_built() { ax_built = ax; ay_built = ay; bx_built = bx; by_built = by; }
+
+    std::size_t memory_bytes() const {
+        std::size_t b = 0;
+        auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
+        add(ax); add(ay); add(bx); add(by); add(ref_ax); add(ref_ay); add(ref_bx); add(ref_by);
+        add(body); add(prev); add(next); add(ax_built); add(ay_built); add(bx_built); add(by_built);
+        return b;
+    }
+};
+
+// Closest point on segment s to (px,py): parameter u in [0,1] (clamped), point (cx,cy).
+inline double closest_on_segment(double ax, double ay, double bx, double by, double px, double py,
+                                 double &cx, double &cy, double &u_unclamped) {
+    const double ex = bx - ax, ey = by - ay;
+    const double len2 = ex * ex + ey * ey;
+    double u = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
+    u_unclamped = u;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    cx = ax + u * ex;
+    cy = ay + u * ey;
+    return u;
+}
+
+}  // namespace sedem

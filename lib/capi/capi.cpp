@@ -1,0 +1,428 @@
+// The extern "C" layer: NULL checks, C++ exceptions -> status + last-error message, nothing else.
+// All physics validation lives in the core, which throws before changing anything.
+#include <cstring>
+#include <new>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/simulation.hpp"
+#include "sedem/sedem.h"
+
+struct sedem_sim {
+    sedem::Simulation sim;
+    mutable std::string last_error;
+    explicit sedem_sim(const sedem::SimulationOptions &o) : sim(o) {}
+};
+
+namespace {
+
+thread_local std::string g_last_error;  // errors with no valid handle
+
+template <class F> sedem_status guard(const sedem_sim *h, F &&body) {
+    std::string &err = h ? h->last_error : g_last_error;
+    try {
+        body();
+        return SEDEM_OK;
+    } catch (const sedem::Error &e) {
+        err = e.what();
+        return e.status;
+    } catch (const std::bad_alloc &) {
+        err = "out of memory";
+        return SEDEM_ERR_OUT_OF_MEMORY;
+    } catch (const std::exception &e) {
+        err = std::string("internal error: ") + e.what();
+        return SEDEM_ERR_INTERNAL;
+    } catch (...) {
+        err = "internal error";
+        return SEDEM_ERR_INTERNAL;
+    }
+}
+
+sedem_status null_handle(const char *fn) {
+    g_last_error = std::string(fn) + ": simulator handle is NULL";
+    return SEDEM_ERR_NULL_ARGUMENT;
+}
+
+template <class... P> void require(const char *fn, P... ptrs) {
+    const void *list[] = {static_cast<const void *>(ptrs)...};
+    for (std::size_t k = 0; k < sizeof...(P); ++k)
+        if (!list[k]) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, fn, ": required pointer argument ", k + 1, " is NULL");
+}
+
+void require_buffer(const char *fn, const void *out, std::size_t length, std::size_t need, std::size_t *needed) {
+    if (needed) *needed = need;
+    if (length < need) sedem::fail(SEDEM_ERR_BUFFER_TOO_SMALL, fn, ": buffer holds ", length, " elements, ", need, " needed");
+    if (need > 0 && !out) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, fn, ": output buffer is NULL");
+}
+
+void require_struct(const char *fn, std::size_t got, std::size_t min) {
+    if (got < min) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": struct_size ", got, " is smaller than ", min,
+                              " (initialise the struct with its _init function)");
+}
+
+#define SEDEM_HANDLE(fn) \
+    if (!sim) return null_handle(fn)
+
+}  // namespace
+
+extern "C" {
+
+SEDEM_API const char *sedem_last_error(const sedem_sim *sim) {
+    return sim ? sim->last_error.c_str() : g_last_error.c_str();
+}
+
+SEDEM_API const char *sedem_status_name(sedem_status s) {
+    switch (s) {
+        case SEDEM_OK: return "SEDEM_OK";
+        case SEDEM_ERR_NULL_ARGUMENT: return "SEDEM_ERR_NULL_ARGUMENT";
+        case SEDEM_ERR_INVALID_ARGUMENT: return "SEDEM_ERR_INVALID_ARGUMENT";
+        case SEDEM_ERR_UNKNOWN_ID: return "SEDEM_ERR_UNKNOWN_ID";
+        case SEDEM_ERR_BUFFER_TOO_SMALL: return "SEDEM_ERR_BUFFER_TOO_SMALL";
+        case SEDEM_ERR_WRONG_ORDER: return "SEDEM_ERR_WRONG_ORDER";
+        case SEDEM_ERR_UNSTABLE_TIME_STEP: return "SEDEM_ERR_UNSTABLE_TIME_STEP";
+        case SEDEM_ERR_EFFECT_OFF: return "SEDEM_ERR_EFFECT_OFF";
+        case SEDEM_ERR_OUT_OF_MEMORY: return "SEDEM_ERR_OUT_OF_MEMORY";
+        case SEDEM_ERR_INTERNAL: return "SEDEM_ERR_INTERNAL";
+    }
+    return "SEDEM_STATUS_UNKNOWN";
+}
+
+#define SEDEM_STR2(x) #x
+#define SEDEM_STR(x) SEDEM_STR2(x)
+SEDEM_API const char *sedem_version_string(void) {
+    return SEDEM_STR(SEDEM_VERSION_MAJOR) "." SEDEM_STR(SEDEM_VERSION_MINOR) "." SEDEM_STR(SEDEM_VERSION_PATCH);
+}
+SEDEM_API int sedem_abi_version(void) { return SEDEM_ABI_VERSION; }
+
+SEDEM_API void sedem_options_init(sedem_options *o) {
+    if (!o) return;
+    const sedem::SimulationOptions d;
+    std::memset(o, 0, sizeof *o);
+    o->struct_size = sizeof *o;
+    o->effects = d.effects;
+    o->threads = d.threads;
+    for (int k = 0; k < 2; ++k) {
+        o->domain_min[k] = d.domain_min[k];
+        o->domain_max[k] = d.domain_max[k];
+        o->gravity[k] = d.gravity[k];
+    }
+    o->viscous_damping = d.viscous_damping;
+    o->neighbour_skin = d.neighbour_skin;
+    o->time_step_safety = d.time_step_safety;
+}
+
+SEDEM_API sedem_status sedem_create(const sedem_options *options, sedem_sim **sim) {
+    if (!sim) {
+        g_last_error = "sedem_create: output pointer sim is NULL";
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    *sim = nullptr;
+    return guard(nullptr, [&] {
+        sedem::SimulationOptions o;
+        if (options) {
+            require_struct("sedem_create", options->struct_size, sizeof(sedem_options));
+            o.effects = options->effects;
+            o.threads = options->threads;
+            for (int k = 0; k < 2; ++k) {
+                o.domain_min[k] = options->domain_min[k];
+                o.domain_max[k] = options->domain_max[k];
+                o.gravity[k] = options->gravity[k];
+            }
+            o.viscous_damping = options->viscous_damping;
+            o.neighbour_skin = options->neighbour_skin;
+            o.time_step_safety = options->time_step_safety;
+        }
+        *sim = new sedem_sim(o);
+    });
+}
+
+SEDEM_API void sedem_destroy(sedem_sim *sim) { delete sim; }
+
+SEDEM_API sedem_status sedem_get_effects(const sedem_sim *sim, uint32_t *effects) {
+    SEDEM_HANDLE("sedem_get_effects");
+    return guard(sim, [&] {
+        require("sedem_get_effects", effects);
+        *effects = sim->sim.effects();
+    });
+}
+
+// --- materials ------------------------------------------------------------------------------
+SEDEM_API void sedem_material_init(sedem_material *m) {
+    if (!m) return;
+    const sedem::Material d;
+    std::memset(m, 0, sizeof *m);
+    m->struct_size = sizeof *m;
+    m->density = d.density;
+    m->normal_stiffness = d.normal_stiffness;
+    m->shear_stiffness = d.shear_stiffness;
+    m->friction = d.friction;
+    m->normal_damping_ratio = d.normal_damping_ratio;
+}
+
+SEDEM_API sedem_status sedem_add_material(sedem_sim *sim, const sedem_material *material, int32_t *material_id) {
+    SEDEM_HANDLE("sedem_add_material");
+    return guard(sim, [&] {
+        require("sedem_add_material", material, material_id);
+        require_struct("sedem_add_material", material->struct_size, sizeof(sedem_material));
+        sedem::Material m;
+        m.density = material->density;
+        m.normal_stiffness = material->normal_stiffness;
+        m.shear_stiffness = material->shear_stiffness;
+        m.friction = material->friction;
+        m.normal_damping_ratio = material->normal_damping_ratio;
+        *material_id = sim->sim.add_material(m);
+    });
+}
+
+SEDEM_API sedem_status sedem_get_material_count(const sedem_sim *sim, int32_t *count) {
+    SEDEM_HANDLE("sedem_get_material_count");
+    return guard(sim, [&] {
+        require("sedem_get_material_count", count);
+        *count = sim->sim.material_count();
+    });
+}
+
+// --- boundaries -------------------------------------------------------------------------------
+SEDEM_API sedem_status sedem_add_body(sedem_sim *sim, double friction, int32_t *body_id) {
+    SEDEM_HANDLE("sedem_add_body");
+    return guard(sim, [&] {
+        require("sedem_add_body", body_id);
+        *body_id = sim->sim.add_body(friction);
+    });
+}
+
+SEDEM_API sedem_status sedem_add_polyline(sedem_sim *sim, int32_t body_id, const double *xy, size_t n_points,
+                                          int closed, int32_t *first_segment) {
+    SEDEM_HANDLE("sedem_add_polyline");
+    return guard(sim, [&] {
+        require("sedem_add_polyline", xy);
+        const int first = sim->sim.add_polyline(body_id, xy, n_points, closed != 0);
+        if (first_segment) *first_segment = first;
+    });
+}
+
+SEDEM_API sedem_status sedem_set_body_motion(sedem_sim *sim, int32_t body_id, const double velocity[2], double omega,
+                                             const double pivot[2]) {
+    SEDEM_HANDLE("sedem_set_body_motion");
+    return guard(sim, [&] {
+        require("sedem_set_body_motion", velocity, pivot);
+        sim->sim.set_body_motion(body_id, velocity[0], velocity[1], omega, pivot[0], pivot[1]);
+    });
+}
+
+SEDEM_API sedem_status sedem_get_body_count(const sedem_sim *sim, int32_t *count) {
+    SEDEM_HANDLE("sedem_get_body_count");
+    return guard(sim, [&] {
+        require("sedem_get_body_count", count);
+        *count = sim->sim.body_count();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_segment_count(const sedem_sim *sim, size_t *count) {
+    SEDEM_HANDLE("sedem_get_segment_count");
+    return guard(sim, [&] {
+        require("sedem_get_segment_count", count);
+        *count = sim->sim.segments().size();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_segments(const sedem_sim *sim, double *xyxy, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_get_segments");
+    return guard(sim, [&] {
+        const auto &s = sim->sim.segments();
+        require_buffer("sedem_get_segments", xyxy, length, 4 * s.size(), needed);
+        for (std::size_t k = 0; k < s.size(); ++k) {
+            xyxy[4 * k] = s.ax[k]; xyxy[4 * k + 1] = s.ay[k];
+            xyxy[4 * k + 2] = s.bx[k]; xyxy[4 * k + 3] = s.by[k];
+        }
+    });
+}
+
+SEDEM_API sedem_status sedem_get_body_pose(const sedem_sim *sim, int32_t body_id, double *angle, double offset[2]) {
+    SEDEM_HANDLE("sedem_get_body_pose");
+    return guard(sim, [&] {
+        require("sedem_get_body_pose", angle, offset);
+        const sedem::Body &b = sim->sim.body(body_id);
+        *angle = b.angle;
+        offset[0] = b.pivot_x - b.pivot_ref_x;  // translation of the pivot since the reference pose
+        offset[1] = b.pivot_y - b.pivot_ref_y;
+    });
+}
+
+// --- discs --------------------------------------------------------------------------------------
+SEDEM_API sedem_status sedem_add_discs(sedem_sim *sim, size_t n, const double *xy, const double *radii,
+                                       const int32_t *materials, const double *vxy, uint64_t *ids) {
+    SEDEM_HANDLE("sedem_add_discs");
+    return guard(sim, [&] {
+        if (n > 0) require("sedem_add_discs", xy, radii, materials);
+        sim->sim.add_discs(n, xy, radii, materials, vxy, ids);
+    });
+}
+
+SEDEM_API sedem_status sedem_remove_discs(sedem_sim *sim, size_t n, const uint64_t *ids) {
+    SEDEM_HANDLE("sedem_remove_discs");
+    return guard(sim, [&] {
+        if (n > 0) require("sedem_remove_discs", ids);
+        sim->sim.remove_discs(n, ids);
+    });
+}
+
+SEDEM_API sedem_status sedem_get_disc_count(const sedem_sim *sim, size_t *count) {
+    SEDEM_HANDLE("sedem_get_disc_count");
+    return guard(sim, [&] {
+        require("sedem_get_disc_count", count);
+        *count = sim->sim.disc_count();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_lost_count(const sedem_sim *sim, uint64_t *count) {
+    SEDEM_HANDLE("sedem_get_lost_count");
+    return guard(sim, [&] {
+        require("sedem_get_lost_count", count);
+        *count = sim->sim.lost_count();
+    });
+}
+
+SEDEM_API int sedem_field_components(sedem_field field) {
+    switch (field) {
+        case SEDEM_FIELD_POSITION:
+        case SEDEM_FIELD_VELOCITY:
+        case SEDEM_FIELD_FORCE: return 2;
+        case SEDEM_FIELD_RADIUS:
+        case SEDEM_FIELD_MASS:
+        case SEDEM_FIELD_CREATION_TIME:
+        case SEDEM_FIELD_ANGLE:
+        case SEDEM_FIELD_ANGULAR_VELOCITY:
+        case SEDEM_FIELD_TORQUE: return 1;
+    }
+    return 0;
+}
+
+SEDEM_API sedem_status sedem_get_field(const sedem_sim *sim, sedem_field field, double *out, size_t length,
+                                       size_t *needed) {
+    SEDEM_HANDLE("sedem_get_field");
+    return guard(sim, [&] {
+        const int comp = sedem_field_components(field);
+        if (comp == 0) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_get_field: unknown field ", static_cast<int>(field));
+        const sedem::ParticleStore &p = sim->sim.particles();
+        const bool rot_field = field == SEDEM_FIELD_ANGLE || field == SEDEM_FIELD_ANGULAR_VELOCITY || field == SEDEM_FIELD_TORQUE;
+        if (rot_field && !p.rotation)
+            sedem::fail(SEDEM_ERR_EFFECT_OFF, "sedem_get_field: angle, angular velocity and torque need SEDEM_EFFECT_ROTATION");
+        const auto &order = sim->sim.id_order();
+        require_buffer("sedem_get_field", out, length, comp * order.size(), needed);
+        const std::vector<double> *a = nullptr, *b = nullptr;
+        switch (field) {
+            case SEDEM_FIELD_POSITION: a = &p.x; b = &p.y; break;
+            case SEDEM_FIELD_VELOCITY: a = &p.vx; b = &p.vy; break;
+            case SEDEM_FIELD_FORCE: a = &p.fx; b = &p.fy; break;
+            case SEDEM_FIELD_RADIUS: a = &p.radius; break;
+            case SEDEM_FIELD_MASS: a = &p.mass; break;
+            case SEDEM_FIELD_CREATION_TIME: a = &p.created; break;
+            case SEDEM_FIELD_ANGLE: a = &p.angle; break;
+            case SEDEM_FIELD_ANGULAR_VELOCITY: a = &p.omega; break;
+            case SEDEM_FIELD_TORQUE: a = &p.torque; break;
+        }
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            if (comp == 2) {
+                out[2 * k] = (*a)[order[k]];
+                out[2 * k + 1] = (*b)[order[k]];
+            } else {
+                out[k] = (*a)[order[k]];
+            }
+        }
+    });
+}
+
+SEDEM_API sedem_status sedem_get_ids(const sedem_sim *sim, uint64_t *out, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_get_ids");
+    return guard(sim, [&] {
+        const auto &order = sim->sim.id_order();
+        require_buffer("sedem_get_ids", out, length, order.size(), needed);
+        for (std::size_t k = 0; k < order.size(); ++k) out[k] = sim->sim.particles().id[order[k]];
+    });
+}
+
+SEDEM_API sedem_status sedem_get_materials(const sedem_sim *sim, int32_t *out, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_get_materials");
+    return guard(sim, [&] {
+        const auto &order = sim->sim.id_order();
+        require_buffer("sedem_get_materials", out, length, order.size(), needed);
+        for (std::size_t k = 0; k < order.size(); ++k) out[k] = sim->sim.particles().material[order[k]];
+    });
+}
+
+// --- time -----------------------------------------------------------------------------------------
+SEDEM_API sedem_status sedem_set_time_step(sedem_sim *sim, double dt) {
+    SEDEM_HANDLE("sedem_set_time_step");
+    return guard(sim, [&] { sim->sim.set_time_step(dt); });
+}
+
+SEDEM_API sedem_status sedem_get_time_step(const sedem_sim *sim, double *dt) {
+    SEDEM_HANDLE("sedem_get_time_step");
+    return guard(sim, [&] {
+        require("sedem_get_time_step", dt);
+        *dt = sim->sim.time_step();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_time_step_limit(const sedem_sim *sim, double *dt_limit) {
+    SEDEM_HANDLE("sedem_get_time_step_limit");
+    return guard(sim, [&] {
+        require("sedem_get_time_step_limit", dt_limit);
+        *dt_limit = sim->sim.time_step_limit();
+    });
+}
+
+SEDEM_API sedem_status sedem_step(sedem_sim *sim, uint64_t n) {
+    SEDEM_HANDLE("sedem_step");
+    return guard(sim, [&] { sim->sim.step(n); });
+}
+
+SEDEM_API sedem_status sedem_advance(sedem_sim *sim, double duration) {
+    SEDEM_HANDLE("sedem_advance");
+    return guard(sim, [&] { sim->sim.advance(duration); });
+}
+
+SEDEM_API sedem_status sedem_get_time(const sedem_sim *sim, double *time) {
+    SEDEM_HANDLE("sedem_get_time");
+    return guard(sim, [&] {
+        require("sedem_get_time", time);
+        *time = sim->sim.time();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_step_count(const sedem_sim *sim, uint64_t *steps) {
+    SEDEM_HANDLE("sedem_get_step_count");
+    return guard(sim, [&] {
+        require("sedem_get_step_count", steps);
+        *steps = sim->sim.step_count();
+    });
+}
+
+// --- diagnostics ----------------------------------------------------------------------------------
+SEDEM_API void sedem_diagnostics_init(sedem_diagnostics *d) {
+    if (!d) return;
+    std::memset(d, 0, sizeof *d);
+    d->struct_size = sizeof *d;
+}
+
+SEDEM_API sedem_status sedem_get_diagnostics(const sedem_sim *sim, sedem_diagnostics *out) {
+    SEDEM_HANDLE("sedem_get_diagnostics");
+    return guard(sim, [&] {
+        require("sedem_get_diagnostics", out);
+        require_struct("sedem_get_diagnostics", out->struct_size, sizeof(sedem_diagnostics));
+        const sedem::Diagnostics d = sim->sim.diagnostics();
+        out->kinetic_energy = d.kinetic;
+        out->elastic_energy = d.elastic;
+        out->gravitational_energy = d.gravitational;
+        out->dissipated_energy = d.dissipated;
+        out->dissipation_tracked = d.dissipation_tracked ? 1 : 0;
+        out->contact_count = d.contacts;
+        out->boundary_contact_count = d.boundary_contacts;
+        out->max_overlap_ratio = d.max_overlap_ratio;
+        out->neighbour_rebuilds = d.rebuilds;
+        out->memory_bytes = d.memory_bytes;
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,549 @@
+// Simulation: set-up calls (validated before anything changes), time-step rules, neighbour-list
+// builds and diagnostics. The stepping loop itself is in stepper.cpp.
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_set>
+
+#include <omp.h>
+
+#include "boundaries/wall_contact.hpp"
+#include "core/error.hpp"
+#include "physics/normal_spring.hpp"
+#include "physics/tangential_spring.hpp"
+
+namespace sedem {
+
+namespace {
+bool finite(double v) { return std::isfinite(v); }
+}  // namespace
+
+Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
+    if (o.effects & ~effect::all) fail(SEDEM_ERR_INVALID_ARGUMENT, "effects: unknown bits 0x", std::hex, o.effects & ~effect::all);
+    if (o.threads < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "threads must be >= 0 (0 = OpenMP default), got ", o.threads);
+    for (int d = 0; d < 2; ++d) {
+        if (!finite(o.domain_min[d]) || !finite(o.domain_max[d]) || !(o.domain_max[d] > o.domain_min[d]))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "domain box must be finite with max > min on each axis");
+        if (!finite(o.gravity[d])) fail(SEDEM_ERR_INVALID_ARGUMENT, "gravity must be finite");
+    }
+    if (!finite(o.viscous_damping) || o.viscous_damping < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "viscous_damping (kg/s per m) must be finite and >= 0, got ", o.viscous_damping);
+    if (o.viscous_damping > 0 && !(o.effects & effect::viscous_damping))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "viscous_damping is ", o.viscous_damping,
+             " but SEDEM_EFFECT_VISCOUS_DAMPING is off");
+    if (!finite(o.neighbour_skin) || o.neighbour_skin < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "neighbour_skin (m) must be finite and >= 0, got ", o.neighbour_skin);
+    if (!finite(o.time_step_safety) || !(o.time_step_safety > 0) || o.time_step_safety > 1.41)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "time_step_safety must be in (0, 1.41] (1.41 is the stability limit), got ",
+             o.time_step_safety);
+    threads_ = o.threads > 0 ? o.threads : omp_get_max_threads();
+    skin_ = o.neighbour_skin;
+    p_.enable(o.effects & effect::rotation, o.effects & effect::energy_tracking);
+    step_fn_ = step_table_[o.effects];
+    force_fn_ = force_table_[o.effects];
+    pairs_.start.assign(1, 0);
+    walls_.start.assign(1, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+int Simulation::add_material(const Material &m) {
+    auto positive = [](const char *name, double v) {
+        if (!finite(v) || !(v > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "material ", name, " must be finite and > 0, got ", v);
+    };
+    positive("density (kg/m^3)", m.density);
+    positive("normal_stiffness (N/m)", m.normal_stiffness);
+    if (!finite(m.shear_stiffness) || m.shear_stiffness < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material shear_stiffness (N/m) must be finite and >= 0, got ", m.shear_stiffness);
+    if (!finite(m.friction) || m.friction < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material friction must be finite and >= 0, got ", m.friction);
+    if (!finite(m.normal_damping_ratio) || m.normal_damping_ratio < 0 || m.normal_damping_ratio >= 1)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material normal_damping_ratio must be in [0, 1), got ", m.normal_damping_ratio);
+    if (m.normal_damping_ratio > 0 && !(opt_.effects & effect::normal_dashpot))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material normal_damping_ratio is ", m.normal_damping_ratio,
+             " but SEDEM_EFFECT_NORMAL_DASHPOT is off");
+    if (dt_explicit_ > 0 && p_.size() > 0) {
+        const double c = (opt_.effects & effect::rotation) ? 3.0 : 1.0;
+        const double k = std::max(stiffness_bound(), std::max(m.normal_stiffness, c * m.shear_stiffness));
+        const double lim = limit_for(mass_min(), k);
+        if (dt_explicit_ > lim)
+            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "material would make the explicit time step ", dt_explicit_,
+                 " s unstable: limit with it is ", lim, " s");
+    }
+    materials_.push_back(m);
+    table_.rebuild(materials_);
+    forces_valid_ = false;
+    return static_cast<int>(materials_.size()) - 1;
+}
+
+// ---------------------------------------------------------------------------------------------
+int Simulation::add_body(double friction) {
+    if (!finite(friction) || friction < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "body friction must be finite and >= 0, got ", friction);
+    Body b;
+    b.friction = friction;
+    bodies_.push_back(b);
+    return static_cast<int>(bodies_.size()) - 1;
+}
+
+const Body &Simulation::body(int b) const {
+    if (b < 0 || b >= body_count()) fail(SEDEM_ERR_UNKNOWN_ID, "unknown body id ", b, " (", body_count(), " bodies)");
+    return bodies_[b];
+}
+
+int Simulation::add_polyline(int b, const double *xy, std::size_t n_points, bool closed) {
+    const Body &bd = body(b);
+    if (n_points < 2) fail(SEDEM_ERR_INVALID_ARGUMENT, "a polyline needs at least 2 points, got ", n_points);
+    if (closed && n_points < 3) fail(SEDEM_ERR_INVALID_ARGUMENT, "a closed polyline needs at least 3 points");
+    for (std::size_t k = 0; k < 2 * n_points; ++k)
+        if (!finite(xy[k])) fail(SEDEM_ERR_INVALID_ARGUMENT, "polyline point ", k / 2, " is not finite");
+    const std::size_t nseg = closed ? n_points : n_points - 1;
+    for (std::size_t k = 0; k < nseg; ++k) {
+        const std::size_t a = k, c = (k + 1) % n_points;
+        if (xy[2 * a] == xy[2 * c] && xy[2 * a + 1] == xy[2 * c + 1])
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "polyline segment ", k, " has zero length (points ", a, " and ", c, " coincide)");
+    }
+    const std::int32_t first = static_cast<std::int32_t>(segments_.size());
+    for (std::size_t k = 0; k < nseg; ++k) {
+        const std::size_t a = k, c = (k + 1) % n_points;
+        const std::int32_t id = first + static_cast<std::int32_t>(k);
+        std::int32_t prev = k > 0 ? id - 1 : (closed ? first + static_cast<std::int32_t>(nseg) - 1 : -1);
+        std::int32_t next = k + 1 < nseg ? id + 1 : (closed ? first : -1);
+        segments_.push(b, xy[2 * a], xy[2 * a + 1], xy[2 * c], xy[2 * c + 1], prev, next, bd);
+    }
+    lists_valid_ = false;
+    forces_valid_ = false;
+    return first;
+}
+
+void Simulation::set_body_motion(int b, double vx, double vy, double omega, double px, double py) {
+    body(b);
+    if (!(opt_.effects & effect::body_motion))
+        fail(SEDEM_ERR_EFFECT_OFF, "body motion needs SEDEM_EFFECT_BODY_MOTION, which this simulator does not run");
+    if (!finite(vx) || !finite(vy) || !finite(omega) || !finite(px) || !finite(py))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "body motion: velocity, omega and pivot must be finite");
+    Body &bd = bodies_[b];
+    // Re-anchor the pose at the new pivot so the segments stay where they are.
+    double rx, ry;
+    Segments::to_reference(bd, px, py, rx, ry);
+    bd.pivot_x = px; bd.pivot_y = py; bd.pivot_ref_x = rx; bd.pivot_ref_y = ry;
+    bd.vx = vx; bd.vy = vy; bd.omega = omega;
+}
+
+// ---------------------------------------------------------------------------------------------
+double Simulation::mass_min() const {
+    double m = INFINITY;
+    for (double v : p_.mass) m = std::min(m, v);
+    return m;
+}
+
+double Simulation::stiffness_bound() const {
+    const double c = (opt_.effects & effect::rotation) ? 3.0 : 1.0;
+    double k = 0.0;
+    for (const auto &m : materials_) k = std::max(k, std::max(m.normal_stiffness, c * m.shear_stiffness));
+    return k;
+}
+
+// omega_max^2 = 2 k / m_min (two lightest discs on the stiffest spring); Verlet needs omega dt < 2.
+double Simulation::limit_for(double m_min, double k) const { return 2.0 / std::sqrt(2.0 * k / m_min); }
+
+double Simulation::time_step_limit() const {
+    if (p_.size() == 0) fail(SEDEM_ERR_WRONG_ORDER, "the time-step limit depends on the discs: add discs first");
+    return limit_for(mass_min(), stiffness_bound());
+}
+
+double Simulation::time_step() const {
+    if (dt_explicit_ > 0) return dt_explicit_;
+    if (p_.size() == 0) fail(SEDEM_ERR_WRONG_ORDER, "the automatic time step depends on the discs: add discs first");
+    return opt_.time_step_safety * std::sqrt(mass_min() / stiffness_bound());
+}
+
+void Simulation::set_time_step(double dt) {
+    if (!finite(dt) || dt < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "time step must be finite and >= 0 (0 = automatic), got ", dt);
+    if (dt > 0 && p_.size() > 0) {
+        const double lim = time_step_limit();
+        if (dt > lim)
+            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "time step ", dt, " s exceeds the stability limit ", lim,
+                 " s (2/omega_max, omega_max^2 = 2 k_max/m_min with k_max = ", stiffness_bound(),
+                 " N/m, m_min = ", mass_min(), " kg/m)");
+    }
+    dt_explicit_ = dt;
+}
+
+// ---------------------------------------------------------------------------------------------
+void Simulation::add_discs(std::size_t n, const double *xy, const double *radii, const std::int32_t *mat,
+                           const double *vxy, std::uint64_t *ids_out) {
+    if (n == 0) return;
+    double m_new_min = INFINITY;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double x = xy[2 * k], y = xy[2 * k + 1], r = radii[k];
+        if (!finite(x) || !finite(y)) fail(SEDEM_ERR_INVALID_ARGUMENT, "disc ", k, ": position is not finite");
+        if (!(x >= opt_.domain_min[0] && x <= opt_.domain_max[0] && y >= opt_.domain_min[1] && y <= opt_.domain_max[1]))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "disc ", k, ": position (", x, ", ", y, ") m is outside the domain box [",
+                 opt_.domain_min[0], ", ", opt_.domain_max[0], "] x [", opt_.domain_min[1], ", ", opt_.domain_max[1], "]");
+        if (!finite(r) || !(r > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "disc ", k, ": radius must be finite and > 0, got ", r);
+        if (mat[k] < 0 || mat[k] >= material_count())
+            fail(SEDEM_ERR_UNKNOWN_ID, "disc ", k, ": unknown material id ", mat[k], " (", material_count(), " materials)");
+        if (vxy && (!finite(vxy[2 * k]) || !finite(vxy[2 * k + 1])))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "disc ", k, ": velocity is not finite");
+        m_new_min = std::min(m_new_min, materials_[mat[k]].density * M_PI * r * r);
+    }
+    if (dt_explicit_ > 0) {
+        const double lim = limit_for(std::min(m_new_min, mass_min()), stiffness_bound());
+        if (dt_explicit_ > lim)
+            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "these discs would make the explicit time step ", dt_explicit_,
+                 " s unstable: limit with them is ", lim, " s (lightest new disc ", m_new_min, " kg/m)");
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        const double r = radii[k];
+        const double m = materials_[mat[k]].density * M_PI * r * r;
+        const std::uint64_t id = next_id_++;
+        p_.push(xy[2 * k], xy[2 * k + 1], vxy ? vxy[2 * k] : 0.0, vxy ? vxy[2 * k + 1] : 0.0, r, m, time_, id, mat[k]);
+        if (ids_out) ids_out[k] = id;
+    }
+    lists_valid_ = false;
+    forces_valid_ = false;
+    id_order_valid_ = false;
+}
+
+const std::vector<std::uint32_t> &Simulation::id_order() const {
+    if (!id_order_valid_) {
+        id_order_.resize(p_.size());
+        std::iota(id_order_.begin(), id_order_.end(), 0u);
+        std::sort(id_order_.begin(), id_order_.end(), [this](std::uint32_t a, std::uint32_t b) { return p_.id[a] < p_.id[b]; });
+        id_order_valid_ = true;
+    }
+    return id_order_;
+}
+
+void Simulation::remove_discs(std::size_t n, const std::uint64_t *ids) {
+    if (n == 0) return;
+    const auto &order = id_order();
+    std::vector<char> keep(p_.size(), 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        auto it = std::lower_bound(order.begin(), order.end(), ids[k],
+                                   [this](std::uint32_t row, std::uint64_t id) { return p_.id[row] < id; });
+        if (it == order.end() || p_.id[*it] != ids[k]) fail(SEDEM_ERR_UNKNOWN_ID, "remove: unknown disc id ", ids[k]);
+        if (!keep[*it]) fail(SEDEM_ERR_INVALID_ARGUMENT, "remove: disc id ", ids[k], " given twice");
+        keep[*it] = 0;
+    }
+    if (p_.energy)
+        for (std::size_t i = 0; i < p_.size(); ++i)
+            if (!keep[i]) dissipated_removed_ += p_.dissipated[i];
+    p_.compact(keep);
+    lists_valid_ = false;
+    forces_valid_ = false;
+    id_order_valid_ = false;
+}
+
+// ---------------------------------------------------------------------------------------------
+bool Simulation::needs_rebuild(double max_disc_disp) const {
+    if (2.0 * max_disc_disp > skin_) return true;
+    if ((opt_.effects & effect::body_motion) && segments_.size() > 0)
+        return max_disc_disp + segments_.max_displacement() > skin_;
+    return false;
+}
+
+namespace {
+struct PairKey {
+    std::uint64_t a, b;
+    double xs;
+    bool operator<(const PairKey &o) const { return a < o.a || (a == o.a && b < o.b); }
+};
+struct WallKey {
+    std::uint64_t id;
+    std::uint32_t seg;
+    double xs;
+    std::int8_t side;
+    bool operator<(const WallKey &o) const { return id < o.id || (id == o.id && seg < o.seg); }
+};
+}  // namespace
+
+void Simulation::rebuild() {
+    // 1. Keep the history of live contacts, keyed by disc ids (rows are about to change).
+    std::vector<PairKey> old_pairs;
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+        if (pairs_.xs[k] != 0.0) {
+            const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
+            old_pairs.push_back({std::min(a, b), std::max(a, b), pairs_.xs[k]});
+        }
+    std::vector<WallKey> old_walls;
+    for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
+        for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
+            if (walls_.side[w] != 0) old_walls.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], walls_.side[w]});
+    std::sort(old_pairs.begin(), old_pairs.end());
+    std::sort(old_walls.begin(), old_walls.end());
+
+    // 2. Remove discs that left the domain box (or became non-finite), counting them.
+    const double xmin = opt_.domain_min[0], ymin = opt_.domain_min[1];
+    const double xmax = opt_.domain_max[0], ymax = opt_.domain_max[1];
+    {
+        const std::size_t n = p_.size();
+        std::vector<char> keep(n);
+        bool any = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            keep[i] = p_.x[i] >= xmin && p_.x[i] <= xmax && p_.y[i] >= ymin && p_.y[i] <= ymax;
+            if (!keep[i]) {
+                any = true;
+                if (p_.energy) dissipated_removed_ += p_.dissipated[i];
+            }
+        }
+        if (any) lost_ += p_.compact(keep);
+    }
+    const std::size_t n = p_.size();
+
+    // 3. Skin and cell grid. Cells are at least the largest possible pair cutoff 2 r_max + skin,
+    //    so every pair within the cutoff lies in adjacent cells, for any size ratio.
+    double rmax = 0.0, rsum = 0.0;
+    for (double r : p_.radius) { rmax = std::max(rmax, r); rsum += r; }
+    if (skin_ <= 0.0 && n > 0) skin_ = 0.2 * 2.0 * rsum / static_cast<double>(n);
+    const double cutoff = 2.0 * rmax + skin_;
+    const double Lx = xmax - xmin, Ly = ymax - ymin;
+    std::size_t nx = std::max<std::size_t>(1, static_cast<std::size_t>(Lx / std::max(cutoff, 1e-300)));
+    std::size_t ny = std::max<std::size_t>(1, static_cast<std::size_t>(Ly / std::max(cutoff, 1e-300)));
+    const std::size_t max_cells = std::max<std::size_t>(4096, 4 * n);
+    while (nx * ny > max_cells) {  // a huge box with few discs: coarser cells, still >= cutoff
+        nx = std::max<std::size_t>(1, nx / 2);
+        ny = std::max<std::size_t>(1, ny / 2);
+    }
+    const double wx = Lx / static_cast<double>(nx), wy = Ly / static_cast<double>(ny);
+    auto cell_x = [&](double x) {
+        long c = static_cast<long>(std::floor((x - xmin) / wx));
+        return static_cast<std::size_t>(std::clamp<long>(c, 0, static_cast<long>(nx) - 1));
+    };
+    auto cell_y = [&](double y) {
+        long c = static_cast<long>(std::floor((y - ymin) / wy));
+        return static_cast<std::size_t>(std::clamp<long>(c, 0, static_cast<long>(ny) - 1));
+    };
+    const std::size_t ncell = nx * ny;
+
+    // 4. Cache order: counting sort of rows by cell (row-major), stable.
+    std::vector<std::uint32_t> cell_start(ncell + 1, 0);
+    {
+        std::vector<std::uint32_t> cell(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            cell[i] = static_cast<std::uint32_t>(cell_y(p_.y[i]) * nx + cell_x(p_.x[i]));
+            ++cell_start[cell[i] + 1];
+        }
+        for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
+        std::vector<std::uint32_t> order(n), fill(cell_start.begin(), cell_start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+        p_.permute(order);
+    }
+
+    // 5. Half pair list: count, prefix, fill (rows in cell order, so i's partners are scanned in a
+    //    fixed order and the list is the same for any thread count).
+    const double *x = p_.x.data(), *y = p_.y.data(), *r = p_.radius.data();
+    auto scan = [&](std::size_t i, auto &&emit) {
+        const std::size_t cx = cell_x(x[i]), cy = cell_y(y[i]);
+        const std::size_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, nx - 1);
+        const std::size_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, ny - 1);
+        for (std::size_t gy = y0; gy <= y1; ++gy)
+            for (std::size_t gx = x0; gx <= x1; ++gx) {
+                const std::size_t c = gy * nx + gx;
+                for (std::uint32_t j = cell_start[c]; j < cell_start[c + 1]; ++j) {
+                    if (j <= i) continue;
+                    const double dx = x[j] - x[i], dy = y[j] - y[i], R = r[i] + r[j] + skin_;
+                    if (dx * dx + dy * dy < R * R) emit(j);
+                }
+            }
+    };
+    std::vector<std::uint32_t> count(n + 1, 0);
+    const std::int64_t sn = static_cast<std::int64_t>(n);
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256)
+    for (std::int64_t ii = 0; ii < sn; ++ii) {
+        std::uint32_t c = 0;
+        scan(static_cast<std::size_t>(ii), [&](std::uint32_t) { ++c; });
+        count[ii + 1] = c;
+    }
+    for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
+    const std::size_t npairs = count[n];
+    const bool rot = opt_.effects & effect::rotation, energy = opt_.effects & effect::energy_tracking;
+    pairs_.i.resize(npairs);
+    pairs_.j.resize(npairs);
+    pairs_.xs.assign(npairs, 0.0);
+    pairs_.fx.assign(npairs, 0.0);
+    pairs_.fy.assign(npairs, 0.0);
+    if (rot) { pairs_.ti.assign(npairs, 0.0); pairs_.tj.assign(npairs, 0.0); }
+    if (energy) pairs_.dissipated.assign(npairs, 0.0);
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256)
+    for (std::int64_t ii = 0; ii < sn; ++ii) {
+        std::uint32_t w = count[ii];
+        scan(static_cast<std::size_t>(ii), [&](std::uint32_t j) {
+            pairs_.i[w] = static_cast<std::uint32_t>(ii);
+            pairs_.j[w] = j;
+            ++w;
+        });
+    }
+    // Incidence lists for the per-disc gather.
+    pairs_.start.assign(n + 1, 0);
+    for (std::size_t k = 0; k < npairs; ++k) { ++pairs_.start[pairs_.i[k] + 1]; ++pairs_.start[pairs_.j[k] + 1]; }
+    for (std::size_t i = 0; i < n; ++i) pairs_.start[i + 1] += pairs_.start[i];
+    pairs_.entry.resize(2 * npairs);
+    {
+        std::vector<std::uint32_t> fill(pairs_.start.begin(), pairs_.start.end() - 1);
+        for (std::size_t k = 0; k < npairs; ++k) {
+            pairs_.entry[fill[pairs_.i[k]]++] = static_cast<std::uint32_t>(k);
+            pairs_.entry[fill[pairs_.j[k]]++] = static_cast<std::uint32_t>(k) | PairList::j_side;
+        }
+    }
+
+    // 6. Disc-segment candidates: segments binned into the cells their box (grown by r_max + skin)
+    //    touches; a disc checks the segments of its own cell.
+    const std::size_t nseg = segments_.size();
+    walls_.start.assign(n + 1, 0);
+    walls_.segment.clear();
+    if (nseg > 0 && n > 0) {
+        std::vector<std::uint32_t> seg_start(ncell + 1, 0), seg_list;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> binned;  // (cell, segment)
+        const double grow = rmax + skin_;
+        for (std::size_t s = 0; s < nseg; ++s) {
+            const double lx = std::min(segments_.ax[s], segments_.bx[s]) - grow, hx = std::max(segments_.ax[s], segments_.bx[s]) + grow;
+            const double ly = std::min(segments_.ay[s], segments_.by[s]) - grow, hy = std::max(segments_.ay[s], segments_.by[s]) + grow;
+            if (hx < xmin || lx > xmax || hy < ymin || ly > ymax) continue;
+            for (std::size_t gy = cell_y(ly); gy <= cell_y(hy); ++gy)
+                for (std::size_t gx = cell_x(lx); gx <= cell_x(hx); ++gx)
+                    binned.push_back({static_cast<std::uint32_t>(gy * nx + gx), static_cast<std::uint32_t>(s)});
+        }
+        for (auto &b : binned) ++seg_start[b.first + 1];
+        for (std::size_t c = 0; c < ncell; ++c) seg_start[c + 1] += seg_start[c];
+        seg_list.resize(binned.size());
+        {
+            std::vector<std::uint32_t> fill(seg_start.begin(), seg_start.end() - 1);
+            for (auto &b : binned) seg_list[fill[b.first]++] = b.second;
+        }
+        auto wscan = [&](std::size_t i, auto &&emit) {
+            const std::size_t c = cell_y(y[i]) * nx + cell_x(x[i]);
+            for (std::uint32_t e = seg_start[c]; e < seg_start[c + 1]; ++e) {
+                const std::uint32_t s = seg_list[e];
+                double cx, cy, u;
+                closest_on_segment(segments_.ax[s], segments_.ay[s], segments_.bx[s], segments_.by[s], x[i], y[i], cx, cy, u);
+                const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
+                if (dx * dx + dy * dy < R * R) emit(s);
+            }
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint32_t c = 0;
+            wscan(i, [&](std::uint32_t) { ++c; });
+            walls_.start[i + 1] = walls_.start[i] + c;
+        }
+        walls_.segment.resize(walls_.start[n]);
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint32_t w = walls_.start[i];
+            wscan(i, [&](std::uint32_t s) { walls_.segment[w++] = s; });
+        }
+    }
+    walls_.xs.assign(walls_.segment.size(), 0.0);
+    walls_.side.assign(walls_.segment.size(), 0);
+
+    // 7. Carry contact history over to the new lists.
+    if (!old_pairs.empty())
+        for (std::size_t k = 0; k < npairs; ++k) {
+            const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
+            const PairKey key{std::min(a, b), std::max(a, b), 0.0};
+            auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), key);
+            if (it != old_pairs.end() && it->a == key.a && it->b == key.b) pairs_.xs[k] = it->xs;
+        }
+    if (!old_walls.empty())
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) {
+                const WallKey key{p_.id[i], walls_.segment[w], 0.0, 0};
+                auto it = std::lower_bound(old_walls.begin(), old_walls.end(), key);
+                if (it != old_walls.end() && it->id == key.id && it->seg == key.seg) {
+                    walls_.xs[w] = it->xs;
+                    walls_.side[w] = it->side;
+                }
+            }
+
+    p_.x_built = p_.x;
+    p_.y_built = p_.y;
+    segments_.mark_built();
+    id_order_valid_ = false;
+    lists_valid_ = true;
+    ++rebuilds_;
+}
+
+// ---------------------------------------------------------------------------------------------
+void Simulation::run(std::uint64_t n, double dt) {
+    if (n == 0) return;
+    if (p_.size() > 0 && materials_.empty()) fail(SEDEM_ERR_WRONG_ORDER, "no materials");
+    if (!lists_valid_) rebuild();
+    if (!forces_valid_) {
+        force_fn_(*this);
+        forces_valid_ = true;
+    }
+    step_fn_(*this, n, dt);
+}
+
+void Simulation::step(std::uint64_t n) {
+    if (p_.size() == 0) {  // nothing to integrate: time still passes, boundaries still move
+        if (n == 0) return;
+        const double dt = dt_explicit_ > 0 ? dt_explicit_ : 0.0;
+        if (dt == 0) fail(SEDEM_ERR_WRONG_ORDER, "no discs and no explicit time step: nothing defines a step length");
+        run(n, dt);
+        return;
+    }
+    run(n, time_step());
+}
+
+void Simulation::step_unchecked(std::uint64_t n, double dt) { run(n, dt); }
+
+void Simulation::advance(double duration) {
+    if (!finite(duration) || !(duration > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "advance: duration (s) must be finite and > 0, got ", duration);
+    if (p_.size() == 0 && dt_explicit_ == 0) {
+        fail(SEDEM_ERR_WRONG_ORDER, "no discs and no explicit time step: nothing defines a step length");
+    }
+    const double dt = p_.size() > 0 ? time_step() : dt_explicit_;
+    const double target = time_ + duration;
+    const double full = std::floor(duration / dt);
+    if (full >= 1.8e19) fail(SEDEM_ERR_INVALID_ARGUMENT, "advance: ", duration, " s is too many steps of ", dt, " s");
+    run(static_cast<std::uint64_t>(full), dt);
+    const double rest = target - time_;
+    if (rest > 1e-9 * dt) run(1, rest);
+    time_ = target;  // land exactly, whatever the rounding of the sum
+}
+
+// ---------------------------------------------------------------------------------------------
+Diagnostics Simulation::diagnostics() const {
+    Diagnostics d;
+    const std::size_t n = p_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        d.kinetic += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
+        if (p_.rotation) d.kinetic += 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
+        d.gravitational -= p_.mass[i] * (opt_.gravity[0] * p_.x[i] + opt_.gravity[1] * p_.y[i]);
+    }
+    if (lists_valid_) {
+        for (std::size_t k = 0; k < pairs_.size(); ++k) {
+            const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
+            const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], R = p_.radius[i] + p_.radius[j];
+            const double dd = std::sqrt(dx * dx + dy * dy);
+            if (dd >= R) continue;
+            const ContactParams &cp = table_(p_.material[i], p_.material[j]);
+            ++d.contacts;
+            d.elastic += normal_spring::energy(cp.kn, R - dd) + tangential_spring::energy(cp.ks, cp.ks * pairs_.xs[k]);
+            d.max_overlap_ratio = std::max(d.max_overlap_ratio, (R - dd) / std::min(p_.radius[i], p_.radius[j]));
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) {
+                WallGeometry g;
+                if (!wall_geometry(segments_, walls_.segment[w], p_.x[i], p_.y[i], p_.radius[i], walls_.side[w], g)) continue;
+                const ContactParams &cp = table_(p_.material[i], p_.material[i]);
+                ++d.boundary_contacts;
+                d.elastic += normal_spring::energy(cp.kn, g.overlap) + tangential_spring::energy(cp.ks, cp.ks * walls_.xs[w]);
+                d.max_overlap_ratio = std::max(d.max_overlap_ratio, g.overlap / p_.radius[i]);
+            }
+    }
+    d.dissipation_tracked = p_.energy;
+    if (p_.energy) {
+        d.dissipated = dissipated_removed_;
+        for (double v : p_.dissipated) d.dissipated += v;
+    } else {
+        d.dissipated = NAN;
+    }
+    d.rebuilds = rebuilds_;
+    d.memory_bytes = p_.memory_bytes() + pairs_.memory_bytes() + walls_.memory_bytes() + segments_.memory_bytes();
+    return d;
+}
+
+}  // namespace sedem

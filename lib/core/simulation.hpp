@@ -1,0 +1,121 @@
+// The simulator: owns particles, contacts, materials and boundaries, and steps them with the loop
+// compiled for its effects. This is the object behind the C API handle.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "boundaries/bodies.hpp"
+#include "core/contacts.hpp"
+#include "core/particles.hpp"
+#include "physics/effects.hpp"
+#include "physics/materials.hpp"
+
+namespace sedem {
+
+struct SimulationOptions {
+    std::uint32_t effects = effect::viscous_damping;
+    int threads = 0;  // 0: OpenMP default
+    double domain_min[2] = {-1e4, -1e4};
+    double domain_max[2] = {1e4, 1e4};
+    double gravity[2] = {0.0, -9.81};
+    double viscous_damping = 0.0;  // nu, kg/s per metre
+    double neighbour_skin = 0.0;   // m; 0 = 0.2 x mean diameter at first build
+    double time_step_safety = 0.1;
+};
+
+struct Diagnostics {
+    double kinetic = 0, elastic = 0, gravitational = 0, dissipated = 0;
+    bool dissipation_tracked = false;
+    std::uint64_t contacts = 0, boundary_contacts = 0;
+    double max_overlap_ratio = 0;
+    std::uint64_t rebuilds = 0;
+    std::size_t memory_bytes = 0;
+};
+
+class Simulation {
+public:
+    explicit Simulation(const SimulationOptions &options);
+
+    const SimulationOptions &options() const { return opt_; }
+    std::uint32_t effects() const { return opt_.effects; }
+    int threads() const { return threads_; }
+
+    // Materials
+    int add_material(const Material &m);
+    int material_count() const { return static_cast<int>(materials_.size()); }
+
+    // Boundaries
+    int add_body(double friction);
+    int add_polyline(int body, const double *xy, std::size_t n_points, bool closed);
+    void set_body_motion(int body, double vx, double vy, double omega, double px, double py);
+    int body_count() const { return static_cast<int>(bodies_.size()); }
+    const Segments &segments() const { return segments_; }
+    const Body &body(int b) const;
+
+    // Discs
+    void add_discs(std::size_t n, const double *xy, const double *radii, const std::int32_t *mat,
+                   const double *vxy, std::uint64_t *ids_out);
+    void remove_discs(std::size_t n, const std::uint64_t *ids);
+    std::size_t disc_count() const { return p_.size(); }
+    std::uint64_t lost_count() const { return lost_; }
+    const ParticleStore &particles() const { return p_; }
+    // Rows in ascending id order (cached until rows change).
+    const std::vector<std::uint32_t> &id_order() const;
+
+    // Time
+    void set_time_step(double dt);  // 0 = automatic
+    double time_step() const;
+    double time_step_limit() const;
+    void step(std::uint64_t n);
+    void advance(double duration);
+    double time() const { return time_; }
+    std::uint64_t step_count() const { return steps_; }
+
+    Diagnostics diagnostics() const;
+
+    // For stability tests only: step with a time step the limit check would refuse.
+    void step_unchecked(std::uint64_t n, double dt);
+
+    // The stepping loop, one instantiation per effect combination (stepper.cpp).
+    template <std::uint32_t Mask> struct Stepper;
+
+private:
+    double mass_min() const;
+    double stiffness_bound() const;  // max(K_n, c K_s) over materials, c = 3 with rotation
+    double limit_for(double m_min, double k) const;
+    void run(std::uint64_t n, double dt);
+    void rebuild();
+    void transfer_history(const std::vector<std::uint64_t> &old_ids);
+    bool needs_rebuild(double max_disc_disp) const;
+
+    SimulationOptions opt_;
+    int threads_ = 1;
+    ParticleStore p_;
+    PairList pairs_;
+    WallList walls_;
+    std::vector<Material> materials_;
+    ContactTable table_;
+    std::vector<Body> bodies_;
+    Segments segments_;
+
+    double time_ = 0.0;
+    std::uint64_t steps_ = 0;
+    double dt_explicit_ = 0.0;
+    double skin_ = 0.0;
+    std::uint64_t next_id_ = 0, lost_ = 0, rebuilds_ = 0;
+    double dissipated_removed_ = 0.0;  // dissipation of discs no longer present
+    bool lists_valid_ = false, forces_valid_ = false;
+    mutable std::vector<std::uint32_t> id_order_;
+    mutable bool id_order_valid_ = false;
+
+    using StepFn = void (*)(Simulation &, std::uint64_t, double);
+    using ForceFn = void (*)(Simulation &);
+    StepFn step_fn_;
+    ForceFn force_fn_;
+    static const std::array<StepFn, 1u << effect::count> step_table_;
+    static const std::array<ForceFn, 1u << effect::count> force_table_;
+};
+
+}  // namespace sedem

@@ -1,0 +1,30 @@
+// The set of effects a simulator runs, as compile-time flags. The stepper is a template over this
+// mask; every combination below is instantiated once (stepper.cpp) and one is chosen at creation,
+// so the hot loop holds no branch for an effect that is off.
+//
+// Adding an effect: one kernel file in lib/physics, one flag here (its bit = its sedem_effect bit
+// in sedem.h), one `if constexpr` call site in the stepper, and its scene key.
+#pragma once
+#include <cstdint>
+
+namespace sedem {
+
+namespace effect {
+constexpr std::uint32_t rotation = 1u << 0;
+constexpr std::uint32_t normal_dashpot = 1u << 1;
+constexpr std::uint32_t viscous_damping = 1u << 2;
+constexpr std::uint32_t body_motion = 1u << 3;
+constexpr std::uint32_t energy_tracking = 1u << 4;
+constexpr std::uint32_t count = 5;
+constexpr std::uint32_t all = (1u << count) - 1;
+}  // namespace effect
+
+template <std::uint32_t Mask> struct Effects {
+    static constexpr bool rotation = Mask & effect::rotation;
+    static constexpr bool dashpot = Mask & effect::normal_dashpot;
+    static constexpr bool viscous = Mask & effect::viscous_damping;
+    static constexpr bool motion = Mask & effect::body_motion;
+    static constexpr bool energy = Mask & effect::energy_tracking;
+};
+
+}  // namespace sedem

@@ -1,0 +1,45 @@
+// Materials and the mixing rule for contacts between two different materials.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sedem {
+
+struct Material {
+    double density = 2200.0;            // kg/m^3
+    double normal_stiffness = 1e10;     // N/m per metre
+    double shear_stiffness = 2.0 / 7.0 * 1e10;
+    double friction = 0.5;
+    double normal_damping_ratio = 0.0;  // zeta
+};
+
+// Parameters of one contact type (a material pair). The dashpot coefficient needs the pair's
+// reduced mass, so the ratio is kept and the coefficient formed per contact.
+struct ContactParams {
+    double kn, ks, mu, zeta;
+};
+
+inline double harmonic_mean(double a, double b) { return 2.0 * a * b / (a + b); }
+
+// Documented rule (sedem.h): stiffnesses harmonic mean, friction minimum, damping ratio mean.
+inline ContactParams mix(const Material &a, const Material &b) {
+    return {harmonic_mean(a.normal_stiffness, b.normal_stiffness),
+            harmonic_mean(a.shear_stiffness, b.shear_stiffness), std::min(a.friction, b.friction),
+            0.5 * (a.normal_damping_ratio + b.normal_damping_ratio)};
+}
+
+// Dense n x n table, rebuilt when a material is added (rare).
+struct ContactTable {
+    int n = 0;
+    std::vector<ContactParams> pair;  // pair[a * n + b]
+    void rebuild(const std::vector<Material> &m) {
+        n = static_cast<int>(m.size());
+        pair.resize(static_cast<size_t>(n) * n);
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) pair[a * n + b] = mix(m[a], m[b]);
+    }
+    const ContactParams &operator()(int a, int b) const { return pair[a * n + b]; }
+};
+
+}  // namespace sedem
