@@ -1,1 +1,4 @@
-
+# C++ physics and numerics tests (GoogleTest) against the internal core, and the C API contract
+# tests (CMocka) against the installed shared library.
+add_subdirectory(unit)
+add_subdirectory(capi)

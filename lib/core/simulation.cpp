@@ -422,6 +422,17 @@ void Simulation::rebuild() {
                 const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
                 if (dx * dx + dy * dy < R * R) emit(s);
             }
+            // A live contact stays a candidate however far the disc moved in one step: its side
+            // memory is what stops a fast disc tunnelling through. (Every segment within range
+            // is already in this cell's list, so these are never emitted twice.)
+            auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallKey{p_.id[i], 0, 0.0, 0});
+            for (; it != old_walls.end() && it->id == p_.id[i]; ++it) {
+                const std::uint32_t s = it->seg;
+                double cx, cy, u;
+                closest_on_segment(segments_.ax[s], segments_.ay[s], segments_.bx[s], segments_.by[s], x[i], y[i], cx, cy, u);
+                const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
+                if (!(dx * dx + dy * dy < R * R)) emit(s);
+            }
         };
         for (std::size_t i = 0; i < n; ++i) {
             std::uint32_t c = 0;

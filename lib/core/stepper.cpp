@@ -6,9 +6,10 @@
 //   pair forces (per pair) normal spring [+ dashpot], Coulomb-capped tangential spring
 //   disc forces (per disc) gather pair forces, disc-segment contacts, gravity [+ viscous], kick
 //
-// Velocity-dependent forces use the half-step velocity v(t + dt/2), and the tangential spring
-// grows by dt times the half-step relative tangential velocity, which is exactly the relative
-// displacement of the drift. Each loop writes only its own rows, so there are no data races and
+// Velocity-dependent forces (dashpot, viscous damping) use the predicted end-of-step velocity
+// v(t+dt/2) + dt/2 F(t)/m, which keeps them second order (the bare half-step velocity lags by
+// dt/2 and makes restitution first order in dt). The tangential spring grows by dt times the
+// half-step relative tangential velocity, which is exactly the relative displacement of the drift. Each loop writes only its own rows, so there are no data races and
 // the result is bitwise identical for any thread count.
 #include <cmath>
 #include <utility>
@@ -34,6 +35,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *pi = pl.i.data(), *pj = pl.j.data();
         const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
         const double *rad = p.radius.data(), *im = p.inv_mass.data();
+        const double *f_old_x = p.fx.data(), *f_old_y = p.fy.data();  // F(t): not yet overwritten
+        const double h = 0.5 * dt_incr;
         const std::int32_t *mat = p.material.data();
         double *xs = pl.xs.data(), *fx = pl.fx.data(), *fy = pl.fy.data();
         const std::int64_t np = static_cast<std::int64_t>(pl.size());
@@ -58,7 +61,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
             double diss = 0.0;
             if constexpr (E::dashpot) {
-                const double vn = dvx * nx + dvy * ny;
+                const double pvx = dvx + h * (f_old_x[j] * im[j] - f_old_x[i] * im[i]);
+                const double pvy = dvy + h * (f_old_y[j] * im[j] - f_old_y[i] * im[i]);
+                const double vn = pvx * nx + pvy * ny;
                 const double c = normal_dashpot::coefficient(cp.zeta, cp.kn, 1.0 / (im[i] + im[j]));
                 fn += normal_dashpot::force(c, vn);
                 if constexpr (E::energy) diss += c * vn * vn * dt_incr;
@@ -91,6 +96,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double nu = s.opt_.viscous_damping;
         const std::uint32_t *start = pl.start.data(), *entry = pl.entry.data();
         const double *pfx = pl.fx.data(), *pfy = pl.fy.data();
+        const double h = 0.5 * dt_incr;
         const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for num_threads(s.threads_) schedule(static)
         for (std::int64_t ii = 0; ii < n; ++ii) {
@@ -109,6 +115,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 }
             }
             const double vxi = p.vx[i], vyi = p.vy[i];
+            const double im = p.inv_mass[i];
+            // Predicted end-of-step velocity for the velocity-dependent forces (see top).
+            const double pvx = vxi + h * p.fx[i] * im, pvy = vyi + h * p.fy[i] * im;
             for (std::uint32_t w = wl.start[i]; w < wl.start[i + 1]; ++w) {
                 const std::uint32_t sgi = wl.segment[w];
                 WallGeometry g;
@@ -127,7 +136,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 const double dvx = vxi - wvx, dvy = vyi - wvy;
                 double fn = normal_spring::force(cp.kn, g.overlap);
                 if constexpr (E::dashpot) {
-                    const double vn = dvx * g.nx + dvy * g.ny;
+                    const double vn = (pvx - wvx) * g.nx + (pvy - wvy) * g.ny;
                     const double c = normal_dashpot::coefficient(
                         mats[p.material[i]].normal_damping_ratio, cp.kn, m);
                     fn += normal_dashpot::force(c, vn);
@@ -143,13 +152,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 if constexpr (E::energy) diss += t.slip_work;
             }
             if constexpr (E::viscous) {
-                fx += viscous_damping::force(nu, vxi);
-                fy += viscous_damping::force(nu, vyi);
-                if constexpr (E::energy) diss += nu * (vxi * vxi + vyi * vyi) * dt_incr;
+                fx += viscous_damping::force(nu, pvx);
+                fy += viscous_damping::force(nu, pvy);
+                if constexpr (E::energy) diss += nu * (pvx * pvx + pvy * pvy) * dt_incr;
             }
             p.fx[i] = fx;
             p.fy[i] = fy;
-            const double im = p.inv_mass[i];
             p.vx[i] = vxi + kick * fx * im;
             p.vy[i] = vyi + kick * fy * im;
             if constexpr (E::rotation) {

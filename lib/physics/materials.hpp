@@ -20,7 +20,8 @@ struct ContactParams {
     double kn, ks, mu, zeta;
 };
 
-inline double harmonic_mean(double a, double b) { return 2.0 * a * b / (a + b); }
+// Zero if either is zero (a frictionless, shear-free material keeps K_s = 0, not 0/0).
+inline double harmonic_mean(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
 
 // Documented rule (sedem.h): stiffnesses harmonic mean, friction minimum, damping ratio mean.
 inline ContactParams mix(const Material &a, const Material &b) {

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+add_executable(sedem_unit_tests
+  test_analytic.cpp
+  test_collision.cpp
+  test_incline.cpp
+  test_stability.cpp
+  test_neighbours.cpp
+  test_boundaries.cpp
+  test_pour.cpp)
+target_link_libraries(sedem_unit_tests PRIVATE sedem_core GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(sedem_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,171 @@
+// Neighbour search (cells + Verlet skin) against brute force for a 1:10 size ratio, discs added
+// and removed mid-run, discs leaving the domain, history carried across rebuilds, and the memory
+// of effects that are off.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.hpp"
+#include "helpers.hpp"
+
+using namespace sedem;
+using namespace sedem::test;
+
+namespace {
+std::uint64_t brute_force_contacts(const ParticleStore &p) {
+    std::uint64_t c = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = i + 1; j < p.size(); ++j) {
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], R = p.radius[i] + p.radius[j];
+            if (dx * dx + dy * dy < R * R) ++c;
+        }
+    return c;
+}
+}  // namespace
+
+// A dense, agitated 1:10 polydisperse gas: at every step the contacts sedem sees are exactly the
+// brute-force ones (no pair missed between rebuilds).
+TEST(Neighbours, SizeRatioOneToTenMatchesBruteForce) {
+    SimulationOptions o = options(effect::rotation, 0.0);
+    o.domain_min[0] = o.domain_min[1] = -10;
+    o.domain_max[0] = o.domain_max[1] = 70;
+    Simulation s(o);
+    s.add_material(material(1e6, 2e5, 0.3));
+    const int box = s.add_body(0.3);
+    const double walls[] = {0, 0, 60, 0, 60, 60, 0, 60};
+    s.add_polyline(box, walls, 4, true);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> px, py, pr;
+    while (px.size() < 400) {  // random, non-overlapping placement
+        const bool big = px.size() % 20 == 0;
+        const double r = big ? 2.0 : 0.2 + 0.1 * u(rng);  // 1:10
+        const double x = 3 + 54 * u(rng), y = 3 + 54 * u(rng);
+        bool free = true;
+        for (std::size_t k = 0; k < px.size() && free; ++k) free = std::hypot(px[k] - x, py[k] - y) > pr[k] + r;
+        if (!free) continue;
+        px.push_back(x); py.push_back(y); pr.push_back(r);
+        add_disc(s, x, y, r, 0, 8 * (u(rng) - 0.5), 8 * (u(rng) - 0.5));
+    }
+    std::uint64_t seen = 0;
+    for (int k = 0; k < 3000; ++k) {
+        s.step(1);
+        const auto c = s.diagnostics().contacts;
+        ASSERT_EQ(c, brute_force_contacts(s.particles())) << "step " << k;
+        seen += c;
+    }
+    EXPECT_GT(seen, 1000u);                       // contacts really happened
+    EXPECT_GT(s.diagnostics().rebuilds, 5u);      // and lists were rebuilt
+    EXPECT_EQ(s.disc_count(), 400u);
+}
+
+// Discs added and removed at any step: ids stay unique and increasing, contacts stay exact.
+TEST(Neighbours, AddAndRemoveMidRun) {
+    Simulation s(options(effect::viscous_damping, -9.81, 100.0));
+    s.add_material(material(1e7, 2e6, 0.5));
+    const int floor = s.add_body(0.5);
+    add_segment(s, floor, -100, 0, 100, 0);
+    std::vector<std::uint64_t> ids;
+    for (int k = 0; k < 30; ++k) ids.push_back(add_disc(s, -60 + 4.0 * k, 1.0 + (k % 3), 1.0));
+    s.step(500);
+    ids.push_back(add_disc(s, 0, 20, 1.5));
+    EXPECT_EQ(ids.back(), 30u);
+    s.step(1);
+    const std::uint64_t rm[] = {ids[3], ids[17]};
+    s.remove_discs(2, rm);
+    EXPECT_EQ(s.disc_count(), 29u);
+    s.step(500);
+    EXPECT_EQ(s.diagnostics().contacts, brute_force_contacts(s.particles()));
+    const auto &order = s.id_order();
+    for (std::size_t k = 1; k < order.size(); ++k) EXPECT_LT(s.particles().id[order[k - 1]], s.particles().id[order[k]]);
+    // Removing an id that is gone is an error and changes nothing.
+    EXPECT_THROW(s.remove_discs(1, &rm[0]), Error);
+    EXPECT_EQ(s.disc_count(), 29u);
+}
+
+// A disc sticking on a slope keeps its tangential spring across a rebuild forced by adding a
+// far-away disc: its trajectory is the same as without the rebuild. (Dropping the history would
+// leave m g sin(theta) unbalanced for a step and jolt it.)
+TEST(Neighbours, ContactHistorySurvivesRebuild) {
+    auto run = [](bool add_far_disc) {
+        Simulation s(options(effect::normal_dashpot));
+        s.add_material(material(1e8, 1e8 * 2 / 7, 0.5, 0.7));
+        s.set_time_step(1e-4);
+        const double th = 20 * M_PI / 180;
+        const int b = s.add_body(0.5);
+        add_segment(s, b, 0, 0, 200 * std::cos(th), 200 * std::sin(th));
+        add_disc(s, 50 * std::cos(th) - std::sin(th), 50 * std::sin(th) + std::cos(th), 1.0);
+        s.advance(2.0);
+        const auto before = s.diagnostics().rebuilds;
+        if (add_far_disc) add_disc(s, -5000, 5000, 1.0);
+        s.advance(0.5);
+        if (add_far_disc) EXPECT_GT(s.diagnostics().rebuilds, before);
+        const auto &p = s.particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.id[i] == 0) return std::make_pair(p.x[i], p.y[i]);
+        return std::make_pair(double(NAN), double(NAN));
+    };
+    const auto plain = run(false), rebuilt = run(true);
+    EXPECT_NEAR(rebuilt.first, plain.first, 1e-12);
+    EXPECT_NEAR(rebuilt.second, plain.second, 1e-12);
+}
+
+// Discs that leave the domain box are removed and counted, never left as NaN.
+TEST(Neighbours, DiscsLeavingTheDomainAreRemovedAndCounted) {
+    SimulationOptions o = options(0);
+    o.domain_min[0] = o.domain_min[1] = -100;
+    o.domain_max[0] = o.domain_max[1] = 100;
+    Simulation s(o);
+    s.add_material(material(1e7, 2e6, 0.5));
+    const int floor = s.add_body(0.5);
+    add_segment(s, floor, -20, 0, 20, 0);
+    add_disc(s, 0, 1, 1.0);                  // rests on the floor
+    add_disc(s, 50, 10, 1.0);                // falls past the floor's end, out of the box
+    add_disc(s, -10, 50, 1.0, 0, -300, 0);   // flies out sideways
+    s.advance(10.0);
+    EXPECT_EQ(s.disc_count(), 1u);
+    EXPECT_EQ(s.lost_count(), 2u);
+    EXPECT_TRUE(std::isfinite(s.particles().y[0]));
+    EXPECT_EQ(s.particles().id[0], 0u);
+}
+
+// An effect that is off allocates nothing: rotation arrays and per-pair torques exist only with
+// rotation on, dissipation arrays only with energy tracking.
+TEST(Effects, OffEffectsHoldNoMemory) {
+    auto build = [](std::uint32_t eff) {
+        auto s = std::make_unique<Simulation>(options(eff));
+        s->add_material(material(1e7, 2e6, 0.5));
+        for (int k = 0; k < 500; ++k) add_disc(*s, 2.1 * (k % 25), 2.1 * (k / 25), 1.0);
+        s->step(1);
+        return s;
+    };
+    const auto plain = build(0), rot = build(effect::rotation), energy = build(effect::energy_tracking);
+    EXPECT_EQ(plain->particles().angle.capacity(), 0u);
+    EXPECT_EQ(plain->particles().omega.capacity(), 0u);
+    EXPECT_EQ(plain->particles().dissipated.capacity(), 0u);
+    EXPECT_EQ(rot->particles().omega.size(), 500u);
+    const std::size_t m0 = plain->diagnostics().memory_bytes;
+    // Rotation: 4 doubles per disc (angle, omega, torque, 1/I) plus 2 per neighbour pair.
+    EXPECT_GE(rot->diagnostics().memory_bytes, m0 + 4 * 8 * 500);
+    EXPECT_GE(energy->diagnostics().memory_bytes, m0 + 8 * 500);
+    EXPECT_TRUE(std::isnan(plain->diagnostics().dissipated));
+}
+
+TEST(Effects, EachCombinationRunsItsOwnLoop) {
+    // Every one of the 32 combinations steps a small pile without error and stays finite.
+    for (std::uint32_t eff = 0; eff <= effect::all; ++eff) {
+        Simulation s(options(eff, -9.81, (eff & effect::viscous_damping) ? 50.0 : 0.0));
+        s.add_material(material(1e7, 2e6, 0.5, (eff & effect::normal_dashpot) ? 0.3 : 0.0));
+        const int b = s.add_body(0.5);
+        add_segment(s, b, -20, 0, 20, 0);
+        if (eff & effect::body_motion) {
+            s.set_body_motion(b, 0.1, 0.0, 0.0, 0.0, 0.0);
+        } else {
+            EXPECT_THROW(s.set_body_motion(b, 0.1, 0.0, 0.0, 0.0, 0.0), Error);
+        }
+        for (int k = 0; k < 20; ++k) add_disc(s, -10 + 2.05 * (k % 10), 1 + 2.05 * (k / 10), 1.0);
+        s.step(2000);
+        for (double y : s.particles().y) ASSERT_TRUE(std::isfinite(y)) << "effects " << eff;
+        EXPECT_EQ(s.disc_count(), 20u) << "effects " << eff;
+    }
+}
