@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Install sedem's build and test dependencies on Debian 12 (as root, or with sudo available),
+# and create the project's Python environment in .venv (numpy, matplotlib, pytest, h5py).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+pkgs=(cmake ninja-build g++ gcc libomp-dev libeigen3-dev libgtest-dev libgmock-dev libcmocka-dev
+      pkg-config python3-venv python3-numpy)
+missing=()
+for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get update
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
+fi
+if [ ! -x .venv/bin/python ]; then
+  python3 -m venv .venv
+fi
+.venv/bin/python -c "import numpy, matplotlib" 2>/dev/null || \
+  .venv/bin/pip install --quiet numpy matplotlib pytest h5py
