@@ -59,6 +59,8 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sedemConfigVersion.
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sedemConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sedem)
+# Relocatable: the prefix is found from the .pc file's own place.
+file(RELATIVE_PATH SEDEM_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/sedem.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

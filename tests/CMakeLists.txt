@@ -2,3 +2,4 @@
 # tests (CMocka) against the installed shared library.
 add_subdirectory(unit)
 add_subdirectory(capi)
+add_subdirectory(abi)

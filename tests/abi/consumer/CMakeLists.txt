@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(sedem_consumer C)
+find_package(sedem 0.1 REQUIRED)
+add_executable(consumer consumer.c)
+target_link_libraries(consumer PRIVATE sedem::sedem)
+set_target_properties(consumer PROPERTIES BUILD_RPATH_USE_ORIGIN OFF INSTALL_RPATH_USE_LINK_PATH ON)
