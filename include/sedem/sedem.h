@@ -255,7 +255,9 @@ SEDEM_API sedem_status sedem_set_time_step(sedem_sim *sim, double dt);
 SEDEM_API sedem_status sedem_get_time_step(const sedem_sim *sim, double *dt);
 SEDEM_API sedem_status sedem_get_time_step_limit(const sedem_sim *sim, double *dt_limit);
 
-/* Advance n steps of the current time step. */
+/* Advance n steps of the current time step. n = 0 advances nothing but builds the neighbour lists
+ * and evaluates the forces of the current state, so forces and diagnostics describe it (they are
+ * otherwise those of the last step, and empty before the first). */
 SEDEM_API sedem_status sedem_step(sedem_sim *sim, uint64_t n);
 
 /* Advance by a model time (s) > 0, landing exactly on now + duration: full steps, then one

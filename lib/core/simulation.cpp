@@ -477,19 +477,19 @@ void Simulation::rebuild() {
 
 // ---------------------------------------------------------------------------------------------
 void Simulation::run(std::uint64_t n, double dt) {
-    if (n == 0) return;
+    // n = 0 still builds the lists and evaluates the forces of the current state.
     if (p_.size() > 0 && materials_.empty()) fail(SEDEM_ERR_WRONG_ORDER, "no materials");
     if (!lists_valid_) rebuild();
     if (!forces_valid_) {
         force_fn_(*this);
         forces_valid_ = true;
     }
-    step_fn_(*this, n, dt);
+    if (n > 0) step_fn_(*this, n, dt);
 }
 
 void Simulation::step(std::uint64_t n) {
     if (p_.size() == 0) {  // nothing to integrate: time still passes, boundaries still move
-        if (n == 0) return;
+        if (n == 0) return;  // nothing to prepare either
         const double dt = dt_explicit_ > 0 ? dt_explicit_ : 0.0;
         if (dt == 0) fail(SEDEM_ERR_WRONG_ORDER, "no discs and no explicit time step: nothing defines a step length");
         run(n, dt);

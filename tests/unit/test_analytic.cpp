@@ -140,3 +140,20 @@ TEST(Analytic, DissipatedEnergyClosesTheBalance) {
     // Stated tolerance: the balance closes to 1% of the energy released.
     EXPECT_NEAR(d.dissipated, released, 0.01 * released);
 }
+
+// step(0) advances nothing but evaluates the forces of the current state.
+TEST(Analytic, ZeroStepsEvaluatesCurrentForces) {
+    Simulation s(options(0));
+    const double kn = 1e7, r = 1.0, delta = 0.01;
+    s.add_material(material(kn, 2e6, 0.5));
+    const int floor = s.add_body(0.5);
+    add_segment(s, floor, -10, 0, 10, 0);
+    add_disc(s, 0.0, r - delta, r);
+    EXPECT_EQ(s.diagnostics().boundary_contacts, 0u);  // nothing evaluated yet
+    s.step(0);
+    EXPECT_EQ(s.time(), 0.0);
+    EXPECT_EQ(s.step_count(), 0u);
+    EXPECT_EQ(s.diagnostics().boundary_contacts, 1u);
+    EXPECT_NEAR(s.particles().fy[0], kn * delta - disc_mass(r) * 9.81, 1e-9 * kn * delta);
+    EXPECT_EQ(s.particles().y[0], r - delta);
+}
