@@ -61,7 +61,11 @@ typedef enum sedem_status {
     SEDEM_ERR_UNSTABLE_TIME_STEP = 6,/* time step above the stability limit (message gives it) */
     SEDEM_ERR_EFFECT_OFF = 7,        /* quantity belongs to an effect this simulator does not run */
     SEDEM_ERR_OUT_OF_MEMORY = 8,
-    SEDEM_ERR_INTERNAL = 9
+    SEDEM_ERR_INTERNAL = 9,
+    /* Reserved, never returned: they make the enum span int, so any int a caller passes is a
+     * valid value of the type in C++ too. */
+    SEDEM_STATUS_RESERVED_MIN_ = -0x7fffffff - 1,
+    SEDEM_STATUS_RESERVED_MAX_ = 0x7fffffff
 } sedem_status;
 
 /* Opaque simulator handle. */
@@ -143,7 +147,7 @@ typedef struct sedem_material {
     size_t struct_size;            /* sizeof(sedem_material); set by sedem_material_init */
     double density;                /* kg/m^3; default 2200 (the paper's sediment) */
     double normal_stiffness;       /* K_n, N/m per metre; default 1e10 */
-    double shear_stiffness;        /* K_s, N/m per metre; default 2/7 * 1e10 */
+    double shear_stiffness;        /* K_s >= 0, N/m per metre (0: no tangential force); default 2/7 * 1e10 */
     double friction;               /* Coulomb coefficient mu >= 0; default 0.5 */
     double normal_damping_ratio;   /* zeta in [0, 1) for NORMAL_DASHPOT; default 0 */
 } sedem_material;
@@ -187,7 +191,9 @@ SEDEM_API sedem_status sedem_get_segment_count(const sedem_sim *sim, size_t *cou
 SEDEM_API sedem_status sedem_get_segments(const sedem_sim *sim, double *xyxy, size_t length,
                                           size_t *needed);
 
-/* Rotation angle (rad) and pivot position (m) of a body now, relative to when it was added. */
+/* Pose of a body now relative to when it was added: the angle it has turned (rad, counter-
+ * clockwise positive) and offset (m), the displacement of the body point that was then at the
+ * coordinate origin. Independent of the pivots used to describe the motion. */
 SEDEM_API sedem_status sedem_get_body_pose(const sedem_sim *sim, int32_t body_id,
                                            double *angle, double offset[2]);
 
@@ -219,7 +225,10 @@ typedef enum sedem_field {
     SEDEM_FIELD_CREATION_TIME = 5,     /* 1 per disc, model time of addition (s) */
     SEDEM_FIELD_ANGLE = 6,             /* 1 per disc (rad); needs ROTATION */
     SEDEM_FIELD_ANGULAR_VELOCITY = 7,  /* 1 per disc (rad/s); needs ROTATION */
-    SEDEM_FIELD_TORQUE = 8             /* 1 per disc (N m per m); needs ROTATION */
+    SEDEM_FIELD_TORQUE = 8,            /* 1 per disc (N m per m); needs ROTATION */
+    /* Reserved, never valid (see sedem_status). */
+    SEDEM_FIELD_RESERVED_MIN_ = -0x7fffffff - 1,
+    SEDEM_FIELD_RESERVED_MAX_ = 0x7fffffff
 } sedem_field;
 
 /* Doubles per disc in a field (1 or 2), or 0 for an unknown field. */

@@ -83,6 +83,7 @@ SEDEM_API const char *sedem_status_name(sedem_status s) {
         case SEDEM_ERR_EFFECT_OFF: return "SEDEM_ERR_EFFECT_OFF";
         case SEDEM_ERR_OUT_OF_MEMORY: return "SEDEM_ERR_OUT_OF_MEMORY";
         case SEDEM_ERR_INTERNAL: return "SEDEM_ERR_INTERNAL";
+        default: break;
     }
     return "SEDEM_STATUS_UNKNOWN";
 }
@@ -244,8 +245,7 @@ SEDEM_API sedem_status sedem_get_body_pose(const sedem_sim *sim, int32_t body_id
         require("sedem_get_body_pose", angle, offset);
         const sedem::Body &b = sim->sim.body(body_id);
         *angle = b.angle;
-        offset[0] = b.pivot_x - b.pivot_ref_x;  // translation of the pivot since the reference pose
-        offset[1] = b.pivot_y - b.pivot_ref_y;
+        sedem::Segments::from_reference(b, 0.0, 0.0, offset[0], offset[1]);  // where the origin went
     });
 }
 
@@ -294,8 +294,8 @@ SEDEM_API int sedem_field_components(sedem_field field) {
         case SEDEM_FIELD_ANGLE:
         case SEDEM_FIELD_ANGULAR_VELOCITY:
         case SEDEM_FIELD_TORQUE: return 1;
+        default: return 0;
     }
-    return 0;
 }
 
 SEDEM_API sedem_status sedem_get_field(const sedem_sim *sim, sedem_field field, double *out, size_t length,
@@ -321,6 +321,7 @@ SEDEM_API sedem_status sedem_get_field(const sedem_sim *sim, sedem_field field, 
             case SEDEM_FIELD_ANGLE: a = &p.angle; break;
             case SEDEM_FIELD_ANGULAR_VELOCITY: a = &p.omega; break;
             case SEDEM_FIELD_TORQUE: a = &p.torque; break;
+            default: break;
         }
         for (std::size_t k = 0; k < order.size(); ++k) {
             if (comp == 2) {

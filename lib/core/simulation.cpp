@@ -104,6 +104,7 @@ int Simulation::add_polyline(int b, const double *xy, std::size_t n_points, bool
         if (xy[2 * a] == xy[2 * c] && xy[2 * a + 1] == xy[2 * c + 1])
             fail(SEDEM_ERR_INVALID_ARGUMENT, "polyline segment ", k, " has zero length (points ", a, " and ", c, " coincide)");
     }
+    snapshot_history();
     const std::int32_t first = static_cast<std::int32_t>(segments_.size());
     for (std::size_t k = 0; k < nseg; ++k) {
         const std::size_t a = k, c = (k + 1) % n_points;
@@ -195,6 +196,7 @@ void Simulation::add_discs(std::size_t n, const double *xy, const double *radii,
             fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "these discs would make the explicit time step ", dt_explicit_,
                  " s unstable: limit with them is ", lim, " s (lightest new disc ", m_new_min, " kg/m)");
     }
+    snapshot_history();
     for (std::size_t k = 0; k < n; ++k) {
         const double r = radii[k];
         const double m = materials_[mat[k]].density * M_PI * r * r;
@@ -231,6 +233,7 @@ void Simulation::remove_discs(std::size_t n, const std::uint64_t *ids) {
     if (p_.energy)
         for (std::size_t i = 0; i < p_.size(); ++i)
             if (!keep[i]) dissipated_removed_ += p_.dissipated[i];
+    snapshot_history();  // the lists refer to rows that compaction is about to move
     p_.compact(keep);
     lists_valid_ = false;
     forces_valid_ = false;
@@ -245,35 +248,28 @@ bool Simulation::needs_rebuild(double max_disc_disp) const {
     return false;
 }
 
-namespace {
-struct PairKey {
-    std::uint64_t a, b;
-    double xs;
-    bool operator<(const PairKey &o) const { return a < o.a || (a == o.a && b < o.b); }
-};
-struct WallKey {
-    std::uint64_t id;
-    std::uint32_t seg;
-    double xs;
-    std::int8_t side;
-    bool operator<(const WallKey &o) const { return id < o.id || (id == o.id && seg < o.seg); }
-};
-}  // namespace
-
-void Simulation::rebuild() {
-    // 1. Keep the history of live contacts, keyed by disc ids (rows are about to change).
-    std::vector<PairKey> old_pairs;
+void Simulation::snapshot_history() {
+    if (!lists_valid_) return;  // already taken (or there are no lists yet)
+    hist_pairs_.clear();
+    hist_walls_.clear();
     for (std::size_t k = 0; k < pairs_.size(); ++k)
         if (pairs_.xs[k] != 0.0) {
             const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
-            old_pairs.push_back({std::min(a, b), std::max(a, b), pairs_.xs[k]});
+            hist_pairs_.push_back({std::min(a, b), std::max(a, b), pairs_.xs[k]});
         }
-    std::vector<WallKey> old_walls;
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
         for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
-            if (walls_.side[w] != 0) old_walls.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], walls_.side[w]});
-    std::sort(old_pairs.begin(), old_pairs.end());
-    std::sort(old_walls.begin(), old_walls.end());
+            if (walls_.side[w] != 0) hist_walls_.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], walls_.side[w]});
+    std::sort(hist_pairs_.begin(), hist_pairs_.end());
+    std::sort(hist_walls_.begin(), hist_walls_.end());
+    lists_valid_ = false;
+}
+
+void Simulation::rebuild() {
+    // 1. The history of live contacts, keyed by disc ids (rows are about to change).
+    snapshot_history();
+    const std::vector<PairHistory> &old_pairs = hist_pairs_;
+    const std::vector<WallHistory> &old_walls = hist_walls_;
 
     // 2. Remove discs that left the domain box (or became non-finite), counting them.
     const double xmin = opt_.domain_min[0], ymin = opt_.domain_min[1];
@@ -300,9 +296,12 @@ void Simulation::rebuild() {
     if (skin_ <= 0.0 && n > 0) skin_ = 0.2 * 2.0 * rsum / static_cast<double>(n);
     const double cutoff = 2.0 * rmax + skin_;
     const double Lx = xmax - xmin, Ly = ymax - ymin;
-    std::size_t nx = std::max<std::size_t>(1, static_cast<std::size_t>(Lx / std::max(cutoff, 1e-300)));
-    std::size_t ny = std::max<std::size_t>(1, static_cast<std::size_t>(Ly / std::max(cutoff, 1e-300)));
     const std::size_t max_cells = std::max<std::size_t>(4096, 4 * n);
+    auto cells_along = [&](double L) {  // floor(L / cutoff), at least 1, computed without overflow
+        const double c = cutoff > 0.0 ? L / cutoff : 1.0;
+        return c >= static_cast<double>(max_cells) ? max_cells : std::max<std::size_t>(1, static_cast<std::size_t>(c));
+    };
+    std::size_t nx = cells_along(Lx), ny = cells_along(Ly);
     while (nx * ny > max_cells) {  // a huge box with few discs: coarser cells, still >= cutoff
         nx = std::max<std::size_t>(1, nx / 2);
         ny = std::max<std::size_t>(1, ny / 2);
@@ -425,7 +424,7 @@ void Simulation::rebuild() {
             // A live contact stays a candidate however far the disc moved in one step: its side
             // memory is what stops a fast disc tunnelling through. (Every segment within range
             // is already in this cell's list, so these are never emitted twice.)
-            auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallKey{p_.id[i], 0, 0.0, 0});
+            auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallHistory{p_.id[i], 0, 0.0, 0});
             for (; it != old_walls.end() && it->id == p_.id[i]; ++it) {
                 const std::uint32_t s = it->seg;
                 double cx, cy, u;
@@ -452,14 +451,14 @@ void Simulation::rebuild() {
     if (!old_pairs.empty())
         for (std::size_t k = 0; k < npairs; ++k) {
             const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
-            const PairKey key{std::min(a, b), std::max(a, b), 0.0};
+            const PairHistory key{std::min(a, b), std::max(a, b), 0.0};
             auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), key);
             if (it != old_pairs.end() && it->a == key.a && it->b == key.b) pairs_.xs[k] = it->xs;
         }
     if (!old_walls.empty())
         for (std::size_t i = 0; i < n; ++i)
             for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) {
-                const WallKey key{p_.id[i], walls_.segment[w], 0.0, 0};
+                const WallHistory key{p_.id[i], walls_.segment[w], 0.0, 0};
                 auto it = std::lower_bound(old_walls.begin(), old_walls.end(), key);
                 if (it != old_walls.end() && it->id == key.id && it->seg == key.seg) {
                     walls_.xs[w] = it->xs;
@@ -517,6 +516,7 @@ void Simulation::advance(double duration) {
 
 // ---------------------------------------------------------------------------------------------
 Diagnostics Simulation::diagnostics() const {
+    if (!lists_valid_ && p_.size() > 0) const_cast<Simulation *>(this)->rebuild();
     Diagnostics d;
     const std::size_t n = p_.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -524,7 +524,7 @@ Diagnostics Simulation::diagnostics() const {
         if (p_.rotation) d.kinetic += 0.5 * p_.omega[i] * p_.omega[i] / p_.inv_inertia[i];
         d.gravitational -= p_.mass[i] * (opt_.gravity[0] * p_.x[i] + opt_.gravity[1] * p_.y[i]);
     }
-    if (lists_valid_) {
+    if (lists_valid_) {  // false only when there are no discs (then the lists may be stale)
         for (std::size_t k = 0; k < pairs_.size(); ++k) {
             const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
             const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], R = p_.radius[i] + p_.radius[j];

@@ -73,6 +73,8 @@ public:
     double time() const { return time_; }
     std::uint64_t step_count() const { return steps_; }
 
+    // Diagnostics of the current state; builds the neighbour lists first if rows changed since
+    // (a cache: reordering rows is not observable through any query).
     Diagnostics diagnostics() const;
 
     // For stability tests only: step with a time step the limit check would refuse.
@@ -87,7 +89,7 @@ private:
     double limit_for(double m_min, double k) const;
     void run(std::uint64_t n, double dt);
     void rebuild();
-    void transfer_history(const std::vector<std::uint64_t> &old_ids);
+    void snapshot_history();  // key live contacts by disc ids before rows change
     bool needs_rebuild(double max_disc_disp) const;
 
     SimulationOptions opt_;
@@ -107,6 +109,11 @@ private:
     std::uint64_t next_id_ = 0, lost_ = 0, rebuilds_ = 0;
     double dissipated_removed_ = 0.0;  // dissipation of discs no longer present
     bool lists_valid_ = false, forces_valid_ = false;
+    // Live contact history keyed by disc ids, taken when the lists stop matching the rows.
+    struct PairHistory { std::uint64_t a, b; double xs; bool operator<(const PairHistory &o) const { return a < o.a || (a == o.a && b < o.b); } };
+    struct WallHistory { std::uint64_t id; std::uint32_t seg; double xs; std::int8_t side; bool operator<(const WallHistory &o) const { return id < o.id || (id == o.id && seg < o.seg); } };
+    std::vector<PairHistory> hist_pairs_;
+    std::vector<WallHistory> hist_walls_;
     mutable std::vector<std::uint32_t> id_order_;
     mutable bool id_order_valid_ = false;
 

@@ -149,7 +149,8 @@ TEST(Analytic, ZeroStepsEvaluatesCurrentForces) {
     const int floor = s.add_body(0.5);
     add_segment(s, floor, -10, 0, 10, 0);
     add_disc(s, 0.0, r - delta, r);
-    EXPECT_EQ(s.diagnostics().boundary_contacts, 0u);  // nothing evaluated yet
+    EXPECT_EQ(s.particles().fy[0], 0.0);                  // forces not evaluated yet
+    EXPECT_EQ(s.diagnostics().boundary_contacts, 1u);   // but diagnostics see the contact
     s.step(0);
     EXPECT_EQ(s.time(), 0.0);
     EXPECT_EQ(s.step_count(), 0u);

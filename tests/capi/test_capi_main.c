@@ -1,0 +1,15 @@
+/* C API contract tests: runs every group. Links only the shared library (libsedem). */
+#include "capi_test.h"
+
+#include <stdio.h>
+
+int main(void) {
+    int failed = 0;
+    failed += capi_run_basics();
+    failed += capi_run_setup();
+    failed += capi_run_discs();
+    failed += capi_run_time();
+    failed += capi_run_diagnostics();
+    failed += capi_run_contact_state();
+    return failed == 0 ? 0 : 1;
+}
