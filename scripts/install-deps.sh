@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-pkgs=(cmake ninja-build g++ gcc libomp-dev libeigen3-dev libgtest-dev libgmock-dev libcmocka-dev
+pkgs=(cmake ninja-build g++ gcc libeigen3-dev libgtest-dev libgmock-dev libcmocka-dev
       pkg-config python3-venv python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
