@@ -297,7 +297,8 @@ typedef struct sedem_diagnostics {
 
 SEDEM_API void sedem_diagnostics_init(sedem_diagnostics *diagnostics);
 
-/* Diagnostics of the current state (from the forces of the last step). */
+/* Diagnostics of the current state: energies and contacts from the current positions, velocities
+ * and contact history (neighbour lists are rebuilt first if discs or segments changed). */
 SEDEM_API sedem_status sedem_get_diagnostics(const sedem_sim *sim, sedem_diagnostics *diagnostics);
 
 #ifdef __cplusplus
