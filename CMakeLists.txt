@@ -45,6 +45,10 @@ target_link_options(sedem PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURC
 set_property(TARGET sedem APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/capi/sedem.map)
 add_library(sedem::sedem ALIAS sedem)
 
+# Delta-growth layers (issue 3): scene files and run output, each its own static library.
+add_subdirectory(lib/scene)
+add_subdirectory(lib/io)
+
 # Install: library, header, CMake package, pkg-config file.
 install(TARGETS sedem EXPORT sedemTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

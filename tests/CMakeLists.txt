@@ -3,3 +3,5 @@
 add_subdirectory(unit)
 add_subdirectory(capi)
 add_subdirectory(abi)
+add_subdirectory(scene)
+add_subdirectory(io)

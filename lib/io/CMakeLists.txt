@@ -1,0 +1,1 @@
+# sedem_io: HDF5 + XDMF run output (filled by the io work)

@@ -1,0 +1,1 @@
+# sedem_scene: YAML scene files -> SceneSpec (filled by the scene work)

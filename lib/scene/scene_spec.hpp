@@ -1,0 +1,98 @@
+// SceneSpec: one whole delta experiment, as parsed from a scene YAML file (lib/scene/scene_yaml)
+// or built by a host through the C API. Geological quantities keep the units the scene file uses
+// (ka, m/ka, m^2/ka, degrees); the delta driver converts them with the time compression.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sedem::scene {
+
+struct MaterialSpec {
+    std::string name;
+    double density = 2200.0;                  // kg/m^3
+    double normal_stiffness = 1e10;           // N/m per metre
+    double shear_stiffness = 2.0 / 7.0 * 1e10;
+    double friction = 0.5;
+    double normal_damping_ratio = 0.0;
+};
+
+struct BodySpec {
+    std::string name;                         // e.g. "footwall", "hanging_wall", "left_wall"
+    double friction = 0.5;                    // 0 = frictionless base
+    // Polylines in the body's initial position (m): x to the right, z up.
+    std::vector<std::vector<std::array<double, 2>>> polylines;
+    std::vector<bool> closed;                 // one flag per polyline
+};
+
+// Piecewise-constant rate: `rate` (m/ka) applies from `from_ka` until the next piece.
+struct RatePiece {
+    double from_ka = 0.0;
+    double rate = 0.0;
+};
+
+struct FaultSpec {
+    bool enabled = false;
+    std::string hanging_wall;                 // body that moves
+    std::array<double, 2> trace{0.0, 0.0};    // a point on the fault at the basement surface (m)
+    double dip_deg = 60.0;                    // fault dip from horizontal
+    int dip_direction = 1;                    // +1: fault dips towards +x (hanging wall on the +x side)
+    std::vector<RatePiece> slip_rate;         // slip along dip (m/ka); sorted, first from_ka = 0
+};
+
+struct TiltSpec {
+    bool enabled = false;
+    std::string body;                         // body that rotates
+    std::array<double, 2> hinge{0.0, 0.0};    // hinge point (m)
+    double rate_deg_per_ka = 0.0;             // tilt rate; sign: + tilts the +x side down
+};
+
+struct SeaLevelSpec {
+    double initial = 0.0;                     // m
+    double rate = 0.0;                        // m/ka (+ rising)
+};
+
+struct RadiusSpec {
+    std::string distribution = "uniform";     // "uniform" in [min, max]
+    double min = 6.25, max = 15.625;          // m
+};
+
+struct SupplySpec {
+    double area_per_ka = 5000.0;              // m^2 of disc area per ka
+    double package_interval_ka = 1.0;         // one package every this many ka
+    RadiusSpec radius;
+    std::string material;                     // a MaterialSpec name
+    std::string placement = "shoreline";      // "shoreline" (the paper's heuristic) or "wave_base"
+    int direction = 1;                        // shoreline placement: +1 progrades towards +x
+    double wave_base = 20.0;                  // wave_base placement: depth below sea level (m)
+    std::array<double, 2> x_range{0.0, 0.0};  // wave_base placement: x-range (m)
+};
+
+struct TimeSpec {
+    double duration_ka = 500.0;
+    double model_seconds_per_ka = 0.46 * 86400.0 / 500.0;  // the paper's compression: 79.5 s/ka
+    double settle_model_seconds = 0.0;        // boundary motion pauses this long after a package
+    std::vector<double> output_ka;            // snapshot times (ka)
+    double packet_ka = 40.0;                  // deposition-packet length for colouring
+};
+
+struct SceneSpec {
+    std::string source_path;                  // file the spec came from ("" if built in code)
+    std::string source_text;                  // its text, stored with the run's output
+    std::array<double, 2> domain_min{-1e4, -1e4}, domain_max{1e4, 1e4};  // m
+    std::array<double, 2> gravity{0.0, -9.81};                           // m/s^2
+    double viscous_damping = 0.0;             // kg/s per metre
+    std::vector<std::string> effects;         // "rotation", "normal_dashpot", "viscous_damping", ...
+    int threads = 0;
+    std::uint64_t seed = 1;
+    std::vector<MaterialSpec> materials;
+    std::vector<BodySpec> bodies;
+    FaultSpec fault;
+    TiltSpec tilt;
+    SeaLevelSpec sea_level;
+    SupplySpec supply;
+    TimeSpec time;
+};
+
+}  // namespace sedem::scene

@@ -1,0 +1,1 @@
+# scene file tests
