@@ -26,7 +26,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The C++ core: internal, linked into the shared library and into the C++ tests.
 add_library(sedem_core STATIC
   lib/core/simulation.cpp
-  lib/core/stepper.cpp)
+  lib/core/stepper.cpp
+  lib/deposition/planner.cpp)
 target_include_directories(sedem_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
