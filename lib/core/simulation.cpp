@@ -160,6 +160,12 @@ double Simulation::time_step() const {
     return opt_.time_step_safety * std::sqrt(mass_min() / stiffness_bound());
 }
 
+double Simulation::time_step_for_mass(double m_min) const {
+    if (!finite(m_min) || !(m_min > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "mass must be finite and > 0, got ", m_min);
+    if (materials_.empty()) fail(SEDEM_ERR_WRONG_ORDER, "the time step depends on the materials: add one first");
+    return opt_.time_step_safety * std::sqrt(m_min / stiffness_bound());
+}
+
 void Simulation::set_time_step(double dt) {
     if (!finite(dt) || dt < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "time step must be finite and >= 0 (0 = automatic), got ", dt);
     if (dt > 0 && p_.size() > 0) {

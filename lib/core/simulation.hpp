@@ -68,6 +68,9 @@ public:
     void set_time_step(double dt);  // 0 = automatic
     double time_step() const;
     double time_step_limit() const;
+    // The automatic time step the simulator would use if its lightest disc had mass m_min (kg/m):
+    // lets a host that knows its smallest disc in advance fix the time step before adding any.
+    double time_step_for_mass(double m_min) const;
     void step(std::uint64_t n);
     void advance(double duration);
     double time() const { return time_; }
