@@ -49,6 +49,8 @@ add_library(sedem::sedem ALIAS sedem)
 # Delta-growth layers (issue 3): scene files and run output, each its own static library.
 add_subdirectory(lib/scene)
 add_subdirectory(lib/io)
+add_subdirectory(lib/delta)
+add_subdirectory(tools/cli)
 
 # Install: library, header, CMake package, pkg-config file.
 install(TARGETS sedem EXPORT sedemTargets

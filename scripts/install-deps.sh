@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 pkgs=(cmake ninja-build g++ gcc libeigen3-dev libgtest-dev libgmock-dev libcmocka-dev
-      pkg-config python3-venv python3-numpy)
+      pkg-config python3-venv python3-numpy libyaml-cpp-dev libhdf5-dev)
 missing=()
 for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -16,5 +16,5 @@ fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -c "import numpy, matplotlib" 2>/dev/null || \
+.venv/bin/python -c "import numpy, matplotlib, h5py, pytest" 2>/dev/null || \
   .venv/bin/pip install --quiet numpy matplotlib pytest h5py

@@ -43,9 +43,10 @@ SurfacePlanner::SurfacePlanner(const Obstacles &o, double x_min, double x_max, d
     for (double r : o_.r) r_min = std::min(r_min, r);
     cell_w_ = std::max(0.25 * r_min, 1e-6);
     envelope_.assign(static_cast<std::size_t>((x_max - x_min) / cell_w_) + 2, kNone);
-    for (std::size_t k = 0; k < o_.x.size(); ++k) raise_envelope_disc(o_.x[k], o_.z[k], o_.r[k]);
     for (std::size_t s = 0; s + 4 <= o_.segments.size(); s += 4)
         raise_envelope_segment(o_.segments[s], o_.segments[s + 1], o_.segments[s + 2], o_.segments[s + 3]);
+    basement_ = envelope_;
+    for (std::size_t k = 0; k < o_.x.size(); ++k) raise_envelope_disc(o_.x[k], o_.z[k], o_.r[k]);
 }
 
 std::size_t SurfacePlanner::bin_of(double x) const {
@@ -84,6 +85,22 @@ double SurfacePlanner::envelope(double x) const {
     return v == std::numeric_limits<double>::infinity() ? kNone : v;
 }
 
+bool SurfacePlanner::over_basement(double x) const {
+    const long a = static_cast<long>(std::floor((x - x_min_) / cell_w_));
+    if (a < 0 || a + 1 >= static_cast<long>(basement_.size())) return false;
+    return basement_[a] != kNone && basement_[a + 1] != kNone;
+}
+
+double SurfacePlanner::shoreline(double sea_level, int direction) const {
+    const double lo = x_min_, hi = x_max_;
+    const long n = static_cast<long>(std::floor((hi - lo) / cell_w_));
+    for (long k = 0; k <= n; ++k) {
+        const double x = direction > 0 ? lo + k * cell_w_ : hi - k * cell_w_;
+        if (over_basement(x) && envelope(x) < sea_level) return x;
+    }
+    return direction > 0 ? hi : lo;
+}
+
 double SurfacePlanner::rest_height(double x, double r) const {
     double best = kNone;
     const double reach = r + 0.5 * bin_w_;
@@ -111,6 +128,7 @@ bool SurfacePlanner::place_shoreline(double r, double sea_level, int direction, 
     const long n = static_cast<long>(std::floor((hi - lo) / step));
     for (long k = 0; k <= n; ++k) {
         const double x = direction > 0 ? lo + k * step : hi - k * step;
+        if (!over_basement(x)) continue;
         // Cheap test first: a disc resting at x has its bottom at or above the surface there
         // (up to the sampling of the envelope, which rest_height then settles exactly).
         const double env = envelope(x);
@@ -130,6 +148,7 @@ bool SurfacePlanner::place_wave_base(double r, double sea_level, double wave_bas
     std::uniform_real_distribution<double> ux(std::max(x0, x_min_ + r), std::min(x1, x_max_ - r));
     for (int t = 0; t < tries; ++t) {
         const double x = ux(rng);
+        if (!over_basement(x)) continue;
         const double z = rest_height(x, r);
         if (z == kNone) continue;
         if (z + r <= sea_level - wave_base) {

@@ -55,11 +55,18 @@ public:
     // Upper envelope of discs and segments at x (m), -infinity where nothing is below: the
     // bottom of a disc resting at x can never be lower, which lets the scan skip most trial points.
     double envelope(double x) const;
+    // True where the basement (segments) lies beneath x: discs are placed only there, never off
+    // the end of the basement where they would fall out of the model.
+    bool over_basement(double x) const;
+    // The most landward x (scanning in `direction`) over the basement where the surface is below
+    // sea level; the far end of the range if there is none.
+    double shoreline(double sea_level, int direction) const;
 
 private:
     double x_min_, x_max_, bin_w_, cell_w_;
     std::vector<std::vector<std::uint32_t>> bins_;  // disc indices by x bin
     std::vector<double> envelope_;                  // sampled every cell_w_ from x_min_
+    std::vector<double> basement_;                  // the same for the segments alone
     Obstacles o_;
     std::size_t bin_of(double x) const;
     void raise_envelope_disc(double x, double z, double r);

@@ -54,8 +54,12 @@ struct SeaLevelSpec {
 };
 
 struct RadiusSpec {
-    std::string distribution = "uniform";     // "uniform" in [min, max]
+    // "uniform" in [min, max]; "truncated_exponential" on [min, max] with the given mean (the
+    // paper's 6.25-15.625 m with mean 7.71 m); "discrete": radii with weights.
+    std::string distribution = "uniform";
     double min = 6.25, max = 15.625;          // m
+    double mean = 7.71;                       // m, truncated_exponential only
+    std::vector<double> radii, weights;       // m and relative weights, discrete only
 };
 
 struct SupplySpec {
@@ -80,10 +84,15 @@ struct TimeSpec {
 struct SceneSpec {
     std::string source_path;                  // file the spec came from ("" if built in code)
     std::string source_text;                  // its text, stored with the run's output
+    std::string source_name;                  // name used in error messages: the path, or the name
+                                              // given to parse_scene_text ("" if built in code)
+    std::string description;                  // free text from the scene file (optional)
     std::array<double, 2> domain_min{-1e4, -1e4}, domain_max{1e4, 1e4};  // m
     std::array<double, 2> gravity{0.0, -9.81};                           // m/s^2
     double viscous_damping = 0.0;             // kg/s per metre
-    std::vector<std::string> effects;         // "rotation", "normal_dashpot", "viscous_damping", ...
+    // "rotation", "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking". Default:
+    // the paper's set, non-rotating discs with viscous damping and moving basement blocks.
+    std::vector<std::string> effects{"viscous_damping", "body_motion"};
     int threads = 0;
     std::uint64_t seed = 1;
     std::vector<MaterialSpec> materials;

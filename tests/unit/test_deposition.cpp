@@ -145,3 +145,20 @@ TEST(Deposition, RadiusDistributions) {
     for (int k = 0; k < 10000; ++k) small += d(rng) == 5.0;
     EXPECT_NEAR(small / 10000.0, 0.75, 0.015);
 }
+
+// Nothing is placed beyond the end of the basement (where a disc would fall out of the model),
+// even where the water is deep enough and a disc across a wall offers a rest.
+TEST(Deposition, OnlyOverTheBasement) {
+    Obstacles o;
+    o.segments = {-300, 200, -300, 0, -300, 0, 300, 0};  // a landward wall at x = -300 and a floor
+    o.x = {-280};  // a disc against the wall, just inside
+    o.z = {20};
+    o.r = {20};
+    SurfacePlanner planner(o, -400, 300, 20);
+    EXPECT_FALSE(planner.over_basement(-350));
+    EXPECT_TRUE(planner.over_basement(0));
+    EXPECT_NEAR(planner.shoreline(100.0, 1), -300, 20 * 0.25 + 1e-9);
+    Placement p;
+    ASSERT_TRUE(planner.place_shoreline(15.0, 100.0, 1, p));
+    EXPECT_GT(p.x, -300.0);
+}

@@ -1,0 +1,302 @@
+// DeltaRun: packages, settle pauses, fault and tilt schedules, sea level, outputs.
+#include "delta/delta_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "core/error.hpp"
+#include "core/version.hpp"
+#include <ctime>
+
+namespace sedem::delta {
+
+namespace {
+constexpr double kEps = 1e-9;  // ka: times closer than this are the same event
+
+std::uint32_t effect_bits(const std::vector<std::string> &names) {
+    static const std::map<std::string, std::uint32_t> bits = {
+        {"rotation", effect::rotation},           {"normal_dashpot", effect::normal_dashpot},
+        {"viscous_damping", effect::viscous_damping}, {"body_motion", effect::body_motion},
+        {"energy_tracking", effect::energy_tracking}};
+    std::uint32_t e = 0;
+    for (const auto &n : names) {
+        auto it = bits.find(n);
+        if (it == bits.end()) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: unknown effect '", n, "'");
+        e |= it->second;
+    }
+    return e;
+}
+
+deposition::RadiusSampler make_sampler(const scene::RadiusSpec &r) {
+    if (!(r.min > 0) || !(r.max >= r.min)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius needs 0 < min <= max");
+    if (r.distribution == "uniform") return deposition::RadiusSampler::uniform(r.min, r.max);
+    if (r.distribution == "truncated_exponential") {
+        if (!(r.mean > r.min && r.mean < 0.5 * (r.min + r.max)))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius.mean_m must lie between min_m and (min_m + max_m)/2, got ", r.mean);
+        return deposition::RadiusSampler::truncated_exponential(r.min, r.max, r.mean);
+    }
+    if (r.distribution == "discrete") {
+        if (r.radii.empty() || r.radii.size() != r.weights.size())
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius discrete needs radii_m and weights of equal length");
+        return deposition::RadiusSampler::discrete(r.radii, r.weights);
+    }
+    fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: unknown radius distribution '", r.distribution, "'");
+}
+}  // namespace
+
+DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(make_sampler(spec.supply.radius)), rng_(spec.seed) {
+    const auto &sp = spec_;
+    if (!(sp.time.model_seconds_per_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: time.model_seconds_per_ka must be > 0");
+    if (!(sp.supply.package_interval_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.package_interval_ka must be > 0");
+    if (!(sp.time.packet_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: time.packet_ka must be > 0");
+    SimulationOptions o;
+    o.effects = effect_bits(sp.effects);
+    if (sp.fault.enabled || sp.tilt.enabled) o.effects |= effect::body_motion;
+    o.threads = sp.threads;
+    for (int d = 0; d < 2; ++d) {
+        o.domain_min[d] = sp.domain_min[d];
+        o.domain_max[d] = sp.domain_max[d];
+        o.gravity[d] = sp.gravity[d];
+    }
+    o.viscous_damping = sp.viscous_damping;
+    sim_ = std::make_unique<Simulation>(o);
+
+    int supply_material = -1;
+    for (const auto &m : sp.materials) {
+        Material mm;
+        mm.density = m.density;
+        mm.normal_stiffness = m.normal_stiffness;
+        mm.shear_stiffness = m.shear_stiffness;
+        mm.friction = m.friction;
+        mm.normal_damping_ratio = m.normal_damping_ratio;
+        const int id = sim_->add_material(mm);
+        if (m.name == sp.supply.material) supply_material = id;
+    }
+    if (supply_material < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: supply.material '", sp.supply.material, "' is not a material");
+    material_ = supply_material;
+
+    for (const auto &b : sp.bodies) {
+        const int id = sim_->add_body(b.friction);
+        body_ids_.push_back(id);
+        body_names_.push_back(b.name);
+        for (std::size_t k = 0; k < b.polylines.size(); ++k) {
+            std::vector<double> xy;
+            for (const auto &pt : b.polylines[k]) { xy.push_back(pt[0]); xy.push_back(pt[1]); }
+            const bool closed = k < b.closed.size() && b.closed[k];
+            const std::size_t before = sim_->segments().size();
+            sim_->add_polyline(id, xy.data(), b.polylines[k].size(), closed);
+            for (std::size_t s = before; s < sim_->segments().size(); ++s) segment_body_.push_back(id);
+        }
+        if (sp.fault.enabled && b.name == sp.fault.hanging_wall) fault_body_ = id;
+        if (sp.tilt.enabled && b.name == sp.tilt.body) tilt_body_ = id;
+    }
+    // Fix the time step from the smallest disc the supply can deliver, so the run has a step
+    // before the first package and keeps it as discs arrive.
+    const double m_min = sp.materials[supply_material].density * M_PI * radius_.min() * radius_.min();
+    sim_->set_time_step(sim_->time_step_for_mass(m_min));
+    if (sp.fault.enabled && fault_body_ < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: fault.hanging_wall '", sp.fault.hanging_wall, "' is not a body");
+    if (sp.tilt.enabled && tilt_body_ < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: tilt.body '", sp.tilt.body, "' is not a body");
+    if (fault_body_ >= 0 && fault_body_ == tilt_body_) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: one body cannot both slip on the fault and tilt");
+    if (sp.fault.enabled) {
+        if (sp.fault.slip_rate.empty() || sp.fault.slip_rate.front().from_ka != 0.0)
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: fault.slip_rate must start at from_ka 0");
+        if (!(sp.fault.dip_deg > 0 && sp.fault.dip_deg < 90)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: fault.dip_deg must be in (0, 90)");
+    }
+}
+
+double DeltaRun::sea_level_at(double t_ka) const { return spec_.sea_level.initial + spec_.sea_level.rate * t_ka; }
+
+double DeltaRun::slip_rate_at(double t_ka) const {
+    double rate = 0.0;
+    for (const auto &p : spec_.fault.slip_rate)
+        if (p.from_ka <= t_ka + kEps) rate = p.rate;
+    return rate;
+}
+
+void DeltaRun::set_motion(bool moving, double t_ka) {
+    const double spk = spec_.time.model_seconds_per_ka;
+    if (fault_body_ >= 0) {
+        const double th = spec_.fault.dip_deg * M_PI / 180.0;
+        const double v = moving ? slip_rate_at(t_ka) / spk : 0.0;  // m per model second, down dip
+        const Body &b = sim_->body(fault_body_);
+        sim_->set_body_motion(fault_body_, v * spec_.fault.dip_direction * std::cos(th), -v * std::sin(th), 0.0,
+                              b.pivot_x, b.pivot_y);
+    }
+    if (tilt_body_ >= 0) {
+        // + rate tilts the +x side down: clockwise, negative omega; the hinge stays put.
+        const double omega = moving ? -spec_.tilt.rate_deg_per_ka * M_PI / 180.0 / spk : 0.0;
+        sim_->set_body_motion(tilt_body_, 0.0, 0.0, omega, spec_.tilt.hinge[0], spec_.tilt.hinge[1]);
+    }
+}
+
+void DeltaRun::advance_motion(double from_ka, double to_ka) {
+    if (to_ka - from_ka <= kEps) return;
+    settling_ = false;
+    set_motion(true, from_ka);  // the caller stops at every rate change, so the rate is constant here
+    sim_->advance((to_ka - from_ka) * spec_.time.model_seconds_per_ka);
+}
+
+void DeltaRun::place_package(int k) {
+    const double t = k * spec_.supply.package_interval_ka;
+    const double sl = sea_level_at(t);
+    const ParticleStore &p = sim_->particles();
+    deposition::Obstacles obs;
+    double r_max = radius_.max();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        obs.x.push_back(p.x[i]);
+        obs.z.push_back(p.y[i]);
+        obs.r.push_back(p.radius[i]);
+        r_max = std::max(r_max, p.radius[i]);
+    }
+    const Segments &sg = sim_->segments();
+    for (std::size_t s = 0; s < sg.size(); ++s) {
+        obs.segments.insert(obs.segments.end(), {sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s]});
+    }
+    const double x0 = spec_.domain_min[0], x1 = spec_.domain_max[0];
+    deposition::SurfacePlanner planner(obs, x0, x1, r_max);
+    const int dir = spec_.supply.direction >= 0 ? 1 : -1;
+    const double shore = planner.shoreline(sl, dir);
+
+    deposition::PackageRequest req;
+    const double supplied = spec_.supply.area_per_ka * spec_.supply.package_interval_ka;
+    req.area = supplied + debt_;
+    req.radius = radius_;
+    req.sea_level = sl;
+    req.direction = dir;
+    req.wave_base_rule = spec_.supply.placement == "wave_base";
+    req.wave_base = spec_.supply.wave_base;
+    req.x0 = spec_.supply.x_range[0];
+    req.x1 = spec_.supply.x_range[1];
+    const deposition::PackageResult res = deposition::fill_package(planner, req, rng_);
+
+    std::vector<double> xy, r;
+    std::vector<std::int32_t> mats;
+    for (const auto &pl : res.placed) {
+        xy.push_back(pl.x);
+        xy.push_back(pl.z);
+        r.push_back(pl.r);
+        mats.push_back(material_);
+    }
+    std::vector<std::uint64_t> ids(res.placed.size());
+    if (!res.placed.empty()) sim_->add_discs(res.placed.size(), xy.data(), r.data(), mats.data(), nullptr, ids.data());
+    for (std::size_t q = 0; q < ids.size(); ++q) {
+        if (records_.size() <= ids[q]) records_.resize(ids[q] + 1, DiscRecord{NAN, -1, -1, NAN, NAN});
+        records_[ids[q]] = {t, k, static_cast<std::int32_t>(std::floor(t / spec_.time.packet_ka + kEps)),
+                            sl - res.placed[q].z, (res.placed[q].x - shore) * dir};
+    }
+    supplied_ += supplied;
+    placed_ += res.area_placed;
+    if (res.complete) {
+        debt_ = req.area - res.area_placed;  // <= 0: the last disc's overshoot is taken from the next package
+    } else {
+        unplaced_ += req.area - res.area_placed;
+        debt_ = 0.0;
+    }
+    packages_.push_back({k, t, sl, shore, req.area, res.area_placed, res.placed.size(), res.complete});
+}
+
+void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_output) {
+    const double duration = spec_.time.duration_ka;
+    if (!(t_end <= duration + kEps)) fail(SEDEM_ERR_INVALID_ARGUMENT, "run_until: ", t_end, " ka is beyond the duration ", duration, " ka");
+    const double interval = spec_.supply.package_interval_ka;
+    auto output_due = [&](double t) {
+        for (double o : spec_.time.output_ka)
+            if (std::fabs(o - t) <= kEps &&
+                std::none_of(outputs_done_.begin(), outputs_done_.end(), [&](double d) { return std::fabs(d - o) <= kEps; })) {
+                outputs_done_.push_back(o);
+                if (on_output) on_output(o);
+            }
+    };
+    while (true) {
+        output_due(t_ka_);
+        const double t_pkg = next_package_ * interval;
+        if (std::fabs(t_pkg - t_ka_) <= kEps && t_pkg < duration - kEps) {
+            place_package(next_package_++);
+            settling_ = true;
+            set_motion(false, t_ka_);
+            if (spec_.time.settle_model_seconds > 0) sim_->advance(spec_.time.settle_model_seconds);
+            continue;
+        }
+        if (t_ka_ >= t_end - kEps) break;
+        // Next event: package, output, slip-rate change, or the end.
+        double t_next = std::min(t_end, next_package_ * interval);
+        for (double o : spec_.time.output_ka)
+            if (o > t_ka_ + kEps) t_next = std::min(t_next, o);
+        if (fault_body_ >= 0)
+            for (const auto &pc : spec_.fault.slip_rate)
+                if (pc.from_ka > t_ka_ + kEps) t_next = std::min(t_next, pc.from_ka);
+        advance_motion(t_ka_, t_next);
+        t_ka_ = t_next;
+    }
+}
+
+io::SnapshotData DeltaRun::snapshot() const {
+    io::SnapshotData s;
+    s.time_ka = t_ka_;
+    s.model_time_s = sim_->time();
+    s.sea_level_m = sea_level_at(t_ka_);
+    s.step = sim_->step_count();
+    const ParticleStore &p = sim_->particles();
+    for (std::uint32_t row : sim_->id_order()) {
+        const std::uint64_t id = p.id[row];
+        s.id.push_back(id);
+        s.x.push_back(p.x[row]);
+        s.z.push_back(p.y[row]);
+        s.radius.push_back(p.radius[row]);
+        s.vx.push_back(p.vx[row]);
+        s.vz.push_back(p.vy[row]);
+        s.material.push_back(p.material[row]);
+        const DiscRecord rec = id < records_.size() ? records_[id] : DiscRecord{NAN, -1, -1, NAN, NAN};
+        s.deposition_time_ka.push_back(rec.deposition_time_ka);
+        s.package.push_back(rec.package);
+        s.packet.push_back(rec.packet);
+    }
+    const Segments &sg = sim_->segments();
+    for (std::size_t k = 0; k < sg.size(); ++k) {
+        s.segments.insert(s.segments.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
+        s.segment_body.push_back(sg.body[k]);
+    }
+    s.body_names = body_names_;
+    return s;
+}
+
+io::RunMetadata DeltaRun::metadata(const std::string &library_version, const std::string &start_time_utc) const {
+    io::RunMetadata m;
+    m.scene_text = spec_.source_text;
+    m.scene_path = spec_.source_path;
+    m.library_version = library_version;
+    m.start_time_utc = start_time_utc;
+    m.seed = spec_.seed;
+    m.model_seconds_per_ka = spec_.time.model_seconds_per_ka;
+    m.packet_ka = spec_.time.packet_ka;
+    m.duration_ka = spec_.time.duration_ka;
+    return m;
+}
+
+std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,
+                                    const std::function<void(const DeltaRun &)> &progress,
+                                    const std::function<bool()> &stop_requested) {
+    auto run = std::make_unique<DeltaRun>(spec);
+    std::filesystem::create_directories(out_dir);
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    io::RunWriter writer(out_dir + "/run.h5", run->metadata(version_string(), stamp));
+    const double interval = spec.supply.package_interval_ka;
+    auto write = [&](double) { writer.write(run->snapshot()); };
+    double t = 0.0;
+    bool stopped = false;
+    while (t < spec.time.duration_ka - kEps) {
+        t = std::min(spec.time.duration_ka, t + interval);
+        run->run_until(t, write);
+        if (progress) progress(*run);
+        if (stop_requested && stop_requested()) { stopped = true; break; }
+    }
+    if (stopped) writer.write(run->snapshot());  // what it has, at the time it stopped
+    writer.close();
+    return run;
+}
+
+}  // namespace sedem::delta

@@ -1,0 +1,107 @@
+// DeltaRun: one delta experiment (Hardy 2018, sections 2-3) on top of a Simulation.
+//
+// Geological time (ka) and model time (s) are tied by the time compression
+// `model_seconds_per_ka`, except during the settle pause after each package: then the boundaries
+// stand still, model time passes and geological time (and with it sea level) does not.
+//
+// Timeline of one package interval starting at t_k = k * interval:
+//   1. outputs due at t_k are written (the state before the package);
+//   2. a package is placed from the shoreline (or below the wave base) at sea level(t_k);
+//   3. settle: all bodies at rest for settle_model_seconds;
+//   4. the bodies move by the fault and tilt schedules until t_{k+1}, the run stopping exactly at
+//      slip-rate changes and output times on the way.
+// Boundary motion reaches the deposits only through contacts.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+#include "deposition/planner.hpp"
+#include "io/run_output.hpp"
+#include "scene/scene_spec.hpp"
+
+namespace sedem::delta {
+
+struct PackageLog {
+    int index;
+    double time_ka;
+    double sea_level_m;
+    double shoreline_x_m;     // most landward submerged point of the surface before placement
+    double area_target_m2;    // supplied area plus the carry-over from the last package
+    double area_placed_m2;
+    std::size_t discs;
+    bool complete;            // false: no accommodation left; the rest of the area is reported lost
+};
+
+class DeltaRun {
+public:
+    explicit DeltaRun(const scene::SceneSpec &spec);
+
+    Simulation &simulation() { return *sim_; }
+    const Simulation &simulation() const { return *sim_; }
+    const scene::SceneSpec &spec() const { return spec_; }
+
+    double time_ka() const { return t_ka_; }
+    double sea_level_m() const { return sea_level_at(t_ka_); }
+    double sea_level_at(double t_ka) const;
+    double slip_rate_at(double t_ka) const;     // m/ka
+    bool settling() const { return settling_; }
+
+    // Advance geological time to t_ka (<= duration), calling on_output at every output time
+    // reached (t in (time_ka(), t_ka], and at 0 if it is an output time and nothing ran yet).
+    void run_until(double t_ka, const std::function<void(double t_ka)> &on_output = {});
+
+    const std::vector<PackageLog> &packages() const { return packages_; }
+    double area_supplied_m2() const { return supplied_; }
+    double area_placed_m2() const { return placed_; }
+    double area_unplaced_m2() const { return unplaced_; }
+
+    // Per-disc record, indexed by disc id.
+    struct DiscRecord {
+        double deposition_time_ka;
+        std::int32_t package, packet;
+        double depth_m;            // sea level minus centre height at deposition
+        double shoreline_distance_m;  // (x - shoreline) * direction at deposition
+    };
+    const std::vector<DiscRecord> &records() const { return records_; }
+
+    io::SnapshotData snapshot() const;
+    io::RunMetadata metadata(const std::string &library_version, const std::string &start_time_utc) const;
+
+    int hanging_wall_body() const { return fault_body_; }
+    int tilt_body() const { return tilt_body_; }
+
+private:
+    void place_package(int k);
+    void set_motion(bool moving, double t_ka);
+    void advance_motion(double from_ka, double to_ka);
+
+    scene::SceneSpec spec_;
+    std::unique_ptr<Simulation> sim_;
+    std::vector<int> body_ids_;
+    std::vector<std::string> body_names_;
+    std::vector<std::int32_t> segment_body_;
+    int material_ = 0;
+    int fault_body_ = -1, tilt_body_ = -1;
+    deposition::RadiusSampler radius_;
+    std::mt19937_64 rng_;
+    double t_ka_ = 0.0;
+    int next_package_ = 0;
+    bool settling_ = false;
+    double debt_ = 0.0, supplied_ = 0.0, placed_ = 0.0, unplaced_ = 0.0;
+    std::vector<PackageLog> packages_;
+    std::vector<DiscRecord> records_;
+    std::vector<double> outputs_done_;
+};
+
+// Convenience: run a whole scene, writing <out_dir>/run.h5 (+ .xdmf); progress(t_ka) is called
+// after every package. Returns the run.
+std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,
+                                    const std::function<void(const DeltaRun &)> &progress = {},
+                                    const std::function<bool()> &stop_requested = {});
+
+}  // namespace sedem::delta

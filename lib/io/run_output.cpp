@@ -1,0 +1,685 @@
+// HDF5 (C API) + XDMF run output. Layout: docs/output-format.md.
+#include "io/run_output.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include "core/error.hpp"
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "RunWriter stores hid_t as int64_t");
+
+namespace sedem::io {
+namespace {
+
+constexpr const char *kFormatName = "sedem-run";
+
+// ---------------------------------------------------------------------------------------------
+// HDF5 plumbing: silence the library's own error printing while we work, collect its innermost
+// message for ours, and close every handle through RAII.
+
+class QuietHdf5 {
+public:
+    QuietHdf5() {
+        H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        H5Eclear2(H5E_DEFAULT);
+    }
+    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+    QuietHdf5(const QuietHdf5 &) = delete;
+    QuietHdf5 &operator=(const QuietHdf5 &) = delete;
+
+private:
+    H5E_auto2_t func_ = nullptr;
+    void *data_ = nullptr;
+};
+
+herr_t collect_innermost(unsigned n, const H5E_error2_t *err, void *out) {
+    if (n == 0 && err->desc) *static_cast<std::string *>(out) = err->desc;
+    return 0;
+}
+
+// The innermost message of HDF5's error stack (e.g. "unable to open file: name = ...,
+// errno = 13, error message = 'Permission denied'"), or "" if the stack is empty.
+std::string hdf5_detail() {
+    std::string msg;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_innermost, &msg);
+    H5Eclear2(H5E_DEFAULT);
+    return msg.empty() ? msg : " (HDF5: " + msg + ")";
+}
+
+[[noreturn]] void fail_h5(sedem_status status, const std::string &file, const std::string &what) {
+    const std::string detail = hdf5_detail();
+    fail(status, "HDF5 run file '", file, "': ", what, detail);
+}
+
+class Handle {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+    Handle(Handle &&o) noexcept : id_(std::exchange(o.id_, -1)), closer_(o.closer_) {}
+    Handle &operator=(Handle &&o) noexcept {
+        if (this != &o) {
+            reset();
+            id_ = std::exchange(o.id_, -1);
+            closer_ = o.closer_;
+        }
+        return *this;
+    }
+    Handle(const Handle &) = delete;
+    Handle &operator=(const Handle &) = delete;
+    ~Handle() { reset(); }
+    hid_t get() const { return id_; }
+    hid_t release() { return std::exchange(id_, -1); }
+    void reset() {
+        if (id_ >= 0 && closer_) closer_(id_);
+        id_ = -1;
+    }
+
+private:
+    hid_t id_ = -1;
+    Closer closer_ = nullptr;
+};
+
+// Context for one file: names it in every error.
+struct Ctx {
+    const std::string &file;
+    sedem_status status;  // what a failed HDF5 call maps to
+
+    Handle own(hid_t id, Handle::Closer closer, const std::string &what) const {
+        if (id < 0) fail_h5(status, file, what);
+        return Handle(id, closer);
+    }
+    void check(herr_t rc, const std::string &what) const {
+        if (rc < 0) fail_h5(status, file, what);
+    }
+};
+
+Handle string_type(const Ctx &c) {
+    Handle t = c.own(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create a string type");
+    c.check(H5Tset_size(t.get(), H5T_VARIABLE), "cannot make a variable-length string type");
+    c.check(H5Tset_cset(t.get(), H5T_CSET_UTF8), "cannot set UTF-8 on a string type");
+    return t;
+}
+
+// --- writing ---------------------------------------------------------------------------------
+
+void write_string_attr(const Ctx &c, hid_t loc, const char *name, const std::string &value) {
+    Handle type = string_type(c);
+    Handle space = c.own(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a scalar dataspace");
+    Handle attr = c.own(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        H5Aclose, std::string("cannot create attribute '") + name + "'");
+    const char *p = value.c_str();
+    c.check(H5Awrite(attr.get(), type.get(), &p), std::string("cannot write attribute '") + name + "'");
+}
+
+template <class T>
+void write_scalar_attr(const Ctx &c, hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                       T value) {
+    Handle space = c.own(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a scalar dataspace");
+    Handle attr = c.own(H5Acreate2(loc, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        H5Aclose, std::string("cannot create attribute '") + name + "'");
+    c.check(H5Awrite(attr.get(), mem_type, &value), std::string("cannot write attribute '") + name + "'");
+}
+
+void write_double_attr(const Ctx &c, hid_t loc, const char *name, double v) {
+    write_scalar_attr(c, loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v);
+}
+void write_u64_attr(const Ctx &c, hid_t loc, const char *name, std::uint64_t v) {
+    write_scalar_attr(c, loc, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, v);
+}
+void write_i32_attr(const Ctx &c, hid_t loc, const char *name, std::int32_t v) {
+    write_scalar_attr(c, loc, name, H5T_STD_I32LE, H5T_NATIVE_INT32, v);
+}
+
+template <class T> struct H5Types;
+template <> struct H5Types<double> {
+    static hid_t file() { return H5T_IEEE_F64LE; }
+    static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+};
+template <> struct H5Types<std::int32_t> {
+    static hid_t file() { return H5T_STD_I32LE; }
+    static hid_t mem() { return H5T_NATIVE_INT32; }
+};
+template <> struct H5Types<std::uint64_t> {
+    static hid_t file() { return H5T_STD_U64LE; }
+    static hid_t mem() { return H5T_NATIVE_UINT64; }
+};
+
+// A 1-D (cols == 0) or n x cols dataset of numbers, with its `units` attribute.
+template <class T>
+void write_array(const Ctx &c, hid_t loc, const char *name, const std::vector<T> &v,
+                 const char *units, hsize_t cols = 0) {
+    const int rank = cols == 0 ? 1 : 2;
+    hsize_t dims[2] = {cols == 0 ? hsize_t(v.size()) : hsize_t(v.size()) / cols, cols};
+    Handle space = c.own(H5Screate_simple(rank, dims, nullptr), H5Sclose, "cannot create a dataspace");
+    Handle ds = c.own(H5Dcreate2(loc, name, H5Types<T>::file(), space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT, H5P_DEFAULT),
+                      H5Dclose, std::string("cannot create dataset '") + name + "'");
+    if (!v.empty())
+        c.check(H5Dwrite(ds.get(), H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+                std::string("cannot write dataset '") + name + "'");
+    write_string_attr(c, ds.get(), "units", units);
+}
+
+// A 1-D dataset of variable-length UTF-8 strings (rank 0 = scalar dataset of one string).
+void write_strings(const Ctx &c, hid_t loc, const char *name, const std::vector<std::string> &v,
+                   bool scalar) {
+    Handle type = string_type(c);
+    hsize_t n = v.size();
+    Handle space = scalar ? c.own(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a dataspace")
+                          : c.own(H5Screate_simple(1, &n, nullptr), H5Sclose, "cannot create a dataspace");
+    Handle ds = c.own(H5Dcreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT),
+                      H5Dclose, std::string("cannot create dataset '") + name + "'");
+    std::vector<const char *> ptrs;
+    for (const auto &s : v) ptrs.push_back(s.c_str());
+    if (!ptrs.empty())
+        c.check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
+                std::string("cannot write dataset '") + name + "'");
+    write_string_attr(c, ds.get(), "units", "1");
+}
+
+// File access for writer and readers alike (HDF5 refuses to open a file twice in one process
+// with different locking flags): no file lock, so a plotting script can read a run that is still
+// writing (each snapshot is flushed before the next begins).
+Handle file_access(const Ctx &c) {
+    Handle fapl = c.own(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot create file access properties");
+#if H5_VERSION_GE(1, 10, 7)
+    c.check(H5Pset_file_locking(fapl.get(), 0, 1), "cannot disable file locking");
+#endif
+    return fapl;
+}
+
+Handle create_group(const Ctx &c, hid_t loc, const char *name) {
+    return c.own(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                 std::string("cannot create group '") + name + "'");
+}
+
+// --- reading ---------------------------------------------------------------------------------
+
+bool exists(hid_t loc, const char *name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
+
+std::string read_string_attr(const Ctx &c, hid_t loc, const char *name) {
+    Handle attr = c.own(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose,
+                        std::string("missing attribute '") + name + "'");
+    Handle ftype = c.own(H5Aget_type(attr.get()), H5Tclose, "cannot get an attribute type");
+    if (H5Tget_class(ftype.get()) != H5T_STRING)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", c.file, "': attribute '", name,
+             "' is not a string");
+    if (H5Tis_variable_str(ftype.get()) > 0) {
+        Handle type = string_type(c);
+        char *p = nullptr;
+        c.check(H5Aread(attr.get(), type.get(), &p), std::string("cannot read attribute '") + name + "'");
+        std::string s = p ? p : "";
+        H5free_memory(p);
+        return s;
+    }
+    const std::size_t size = H5Tget_size(ftype.get());
+    std::string s(size, '\0');
+    Handle type = c.own(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create a string type");
+    c.check(H5Tset_size(type.get(), size), "cannot size a string type");
+    c.check(H5Aread(attr.get(), type.get(), s.data()), std::string("cannot read attribute '") + name + "'");
+    s.resize(std::strlen(s.c_str()));
+    return s;
+}
+
+template <class T> T read_scalar_attr(const Ctx &c, hid_t loc, const char *name) {
+    Handle attr = c.own(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose,
+                        std::string("missing attribute '") + name + "'");
+    T v{};
+    c.check(H5Aread(attr.get(), H5Types<T>::mem(), &v), std::string("cannot read attribute '") + name + "'");
+    return v;
+}
+
+// Reads a numeric dataset of rank 1 (cols == 0) or n x cols, converting to T.
+template <class T>
+std::vector<T> read_array(const Ctx &c, hid_t loc, const std::string &where, const char *name,
+                          hsize_t cols = 0) {
+    Handle ds = c.own(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose,
+                      "missing dataset '" + where + "/" + name + "'");
+    Handle space = c.own(H5Dget_space(ds.get()), H5Sclose, "cannot get a dataspace");
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    hsize_t dims[2] = {0, 0};
+    if (rank != (cols == 0 ? 1 : 2) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
+        (cols != 0 && dims[1] != cols))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", c.file, "': dataset '", where, "/",
+             name, "' has the wrong shape (expected ", cols == 0 ? "n" : "n x 4", ")");
+    std::vector<T> v(cols == 0 ? dims[0] : dims[0] * cols);
+    if (!v.empty())
+        c.check(H5Dread(ds.get(), H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+                "cannot read dataset '" + where + "/" + name + "'");
+    return v;
+}
+
+std::vector<std::string> read_strings(const Ctx &c, hid_t loc, const std::string &where,
+                                      const char *name) {
+    Handle ds = c.own(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose,
+                      "missing dataset '" + where + "/" + name + "'");
+    Handle space = c.own(H5Dget_space(ds.get()), H5Sclose, "cannot get a dataspace");
+    const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    Handle ftype = c.own(H5Dget_type(ds.get()), H5Tclose, "cannot get a dataset type");
+    if (H5Tget_class(ftype.get()) != H5T_STRING)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", c.file, "': dataset '", where, "/",
+             name, "' does not hold strings");
+    std::vector<std::string> out;
+    if (n <= 0) return out;
+    if (H5Tis_variable_str(ftype.get()) > 0) {
+        Handle type = string_type(c);
+        std::vector<char *> ptrs(std::size_t(n), nullptr);
+        c.check(H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
+                "cannot read dataset '" + where + "/" + name + "'");
+        for (char *p : ptrs) out.emplace_back(p ? p : "");
+        H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, ptrs.data());
+    } else {
+        const std::size_t size = H5Tget_size(ftype.get());
+        std::vector<char> buf(size * std::size_t(n));
+        Handle type = c.own(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create a string type");
+        c.check(H5Tset_size(type.get(), size), "cannot size a string type");
+        c.check(H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()),
+                "cannot read dataset '" + where + "/" + name + "'");
+        for (hssize_t i = 0; i < n; ++i) {
+            const char *p = buf.data() + std::size_t(i) * size;
+            out.emplace_back(p, strnlen(p, size));
+        }
+    }
+    return out;
+}
+
+Handle open_for_reading(const std::string &path) {
+    Ctx c{path, SEDEM_ERR_INVALID_ARGUMENT};
+    Handle fapl = file_access(c);
+    Handle f = c.own(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose,
+                     "cannot open for reading");
+    if (!H5Aexists(f.get(), "format") ||
+        read_string_attr(c, f.get(), "format") != kFormatName)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", path,
+             "': not a sedem run file (root attribute format != \"", kFormatName, "\")");
+    return f;
+}
+
+std::string snapshot_name(std::size_t index) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%06zu", index);
+    return buf;
+}
+
+std::size_t count_snapshots(const Ctx &c, hid_t file) {
+    if (!exists(file, "snapshots")) return 0;
+    Handle g = c.own(H5Gopen2(file, "snapshots", H5P_DEFAULT), H5Gclose, "cannot open /snapshots");
+    // Snapshots are numbered 000000, 000001, ... without gaps; count the leading run.
+    std::size_t n = 0;
+    while (exists(g.get(), snapshot_name(n).c_str())) ++n;
+    return n;
+}
+
+std::string xml_escape(const std::string &s) {
+    std::string out;
+    for (char ch : s) {
+        switch (ch) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&apos;"; break;
+            default: out += ch;
+        }
+    }
+    return out;
+}
+
+std::string base_name(const std::string &path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Checks everything write() relies on before any byte is written.
+void validate(const std::string &file, const SnapshotData &s, double last_time_ka, bool have_last) {
+    auto bad = [&](const auto &...parts) {
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", file, "': snapshot rejected: ", parts...);
+    };
+    const std::size_t n = s.id.size();
+    auto check_len = [&](const char *name, std::size_t len) {
+        if (len != n)
+            bad(name, " has ", len, " values but id has ", n, " (every per-disc array needs one value per disc)");
+    };
+    check_len("x", s.x.size());
+    check_len("z", s.z.size());
+    check_len("radius", s.radius.size());
+    check_len("vx", s.vx.size());
+    check_len("vz", s.vz.size());
+    check_len("deposition_time_ka", s.deposition_time_ka.size());
+    check_len("material", s.material.size());
+    check_len("package", s.package.size());
+    check_len("packet", s.packet.size());
+    if (s.segments.size() % 4 != 0)
+        bad("segments has ", s.segments.size(), " values, not a multiple of 4 (x0 z0 x1 z1 per segment)");
+    const std::size_t m = s.segments.size() / 4;
+    if (s.segment_body.size() != m)
+        bad("segment_body has ", s.segment_body.size(), " values but segments describes ", m, " segments");
+    if (!s.body_names.empty())
+        for (std::size_t i = 0; i < m; ++i)
+            if (s.segment_body[i] < 0 || std::size_t(s.segment_body[i]) >= s.body_names.size())
+                bad("segment_body[", i, "] = ", s.segment_body[i], " is not an index into body_names (",
+                    s.body_names.size(), " names)");
+    if (!std::isfinite(s.time_ka) || !std::isfinite(s.model_time_s) || !std::isfinite(s.sea_level_m))
+        bad("time_ka, model_time_s and sea_level_m must be finite (got ", s.time_ka, ", ",
+            s.model_time_s, ", ", s.sea_level_m, ")");
+    if (have_last && s.time_ka < last_time_ka)
+        bad("time_ka = ", s.time_ka, " is earlier than the previous snapshot's ", last_time_ka,
+            " (snapshots must be in time order)");
+}
+
+}  // namespace
+
+// =============================================================================================
+
+std::string xdmf_path_for(const std::string &h5_path) {
+    const auto slash = h5_path.find_last_of('/');
+    const auto dot = h5_path.find_last_of('.');
+    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+    return (has_ext ? h5_path.substr(0, dot) : h5_path) + ".xdmf";
+}
+
+RunWriter::RunWriter(const std::string &h5_path, const RunMetadata &meta)
+    : h5_path_(h5_path), xdmf_path_(xdmf_path_for(h5_path)) {
+    if (h5_path.empty()) fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file: empty path");
+    if (xdmf_path_ == h5_path_)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", h5_path,
+             "': the run file must not itself end in .xdmf (the XDMF index is written beside it)");
+    QuietHdf5 quiet;
+    Ctx c{h5_path_, SEDEM_ERR_INVALID_ARGUMENT};
+    Handle fapl = file_access(c);
+    Handle file = c.own(H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
+                        H5Fclose, "cannot create file");
+    c.status = SEDEM_ERR_INTERNAL;
+    const hid_t f = file.get();
+    write_string_attr(c, f, "format", kFormatName);
+    write_i32_attr(c, f, "format_version", kFormatVersion);
+    {
+        Handle run = create_group(c, f, "run");
+        write_string_attr(c, run.get(), "library_version", meta.library_version);
+        write_string_attr(c, run.get(), "start_time_utc", meta.start_time_utc);
+        write_string_attr(c, run.get(), "scene_path", meta.scene_path);
+        write_u64_attr(c, run.get(), "seed", meta.seed);
+        write_double_attr(c, run.get(), "model_seconds_per_ka", meta.model_seconds_per_ka);
+        write_double_attr(c, run.get(), "packet_ka", meta.packet_ka);
+        write_double_attr(c, run.get(), "duration_ka", meta.duration_ka);
+        write_strings(c, run.get(), "scene_text", {meta.scene_text}, true);
+    }
+    create_group(c, f, "snapshots");
+    {
+        // Point numbering 0, 1, 2, ... shared by every XDMF topology (a hyperslab of it), grown
+        // as snapshots need more points.
+        Handle xg = create_group(c, f, "xdmf");
+        hsize_t dims = 0, maxdims = H5S_UNLIMITED, chunk = 4096;
+        Handle space = c.own(H5Screate_simple(1, &dims, &maxdims), H5Sclose, "cannot create a dataspace");
+        Handle dcpl = c.own(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot create dataset properties");
+        c.check(H5Pset_chunk(dcpl.get(), 1, &chunk), "cannot set chunking");
+        Handle ds = c.own(H5Dcreate2(xg.get(), "point_index", H5T_STD_I32LE, space.get(), H5P_DEFAULT,
+                                     dcpl.get(), H5P_DEFAULT),
+                          H5Dclose, "cannot create dataset '/xdmf/point_index'");
+        write_string_attr(c, ds.get(), "units", "1");
+    }
+    c.check(H5Fflush(f, H5F_SCOPE_LOCAL), "cannot flush");
+    write_xdmf();
+    file_ = file.release();
+}
+
+RunWriter::~RunWriter() {
+    try {
+        close();
+    } catch (...) {
+    }
+}
+
+void RunWriter::close() {
+    if (file_ < 0) return;
+    QuietHdf5 quiet;
+    const hid_t f = file_;
+    file_ = -1;
+    if (H5Fclose(f) < 0) fail_h5(SEDEM_ERR_INTERNAL, h5_path_, "cannot close");
+}
+
+void RunWriter::write(const SnapshotData &s) {
+    if (file_ < 0)
+        fail(SEDEM_ERR_WRONG_ORDER, "HDF5 run file '", h5_path_, "': write() after close()");
+    validate(h5_path_, s, snapshots_.empty() ? 0.0 : snapshots_.back().time_ka, !snapshots_.empty());
+    QuietHdf5 quiet;
+    Ctx c{h5_path_, SEDEM_ERR_INTERNAL};
+    const std::string name = snapshot_name(snapshots_.size());
+    const std::string where = "/snapshots/" + name;
+    const std::size_t n = s.id.size(), m = s.segment_body.size();
+    Handle snaps = c.own(H5Gopen2(file_, "snapshots", H5P_DEFAULT), H5Gclose, "cannot open /snapshots");
+    try {
+        Handle g = create_group(c, snaps.get(), name.c_str());
+        const hid_t gid = g.get();
+        write_double_attr(c, gid, "time_ka", s.time_ka);
+        write_double_attr(c, gid, "model_time_s", s.model_time_s);
+        write_double_attr(c, gid, "sea_level_m", s.sea_level_m);
+        write_u64_attr(c, gid, "step", s.step);
+        write_array(c, gid, "id", s.id, "1");
+        write_array(c, gid, "x", s.x, "m");
+        write_array(c, gid, "z", s.z, "m");
+        write_array(c, gid, "radius", s.radius, "m");
+        write_array(c, gid, "vx", s.vx, "m/s");
+        write_array(c, gid, "vz", s.vz, "m/s");
+        write_array(c, gid, "deposition_time_ka", s.deposition_time_ka, "ka");
+        write_array(c, gid, "material", s.material, "1");
+        write_array(c, gid, "package", s.package, "1");
+        write_array(c, gid, "packet", s.packet, "1");
+        {
+            // Interleaved copy of (x, z) for XDMF viewers: ParaView's Xdmf3 readers do not read
+            // one array per coordinate.
+            std::vector<double> xz(2 * n);
+            for (std::size_t i = 0; i < n; ++i) {
+                xz[2 * i] = s.x[i];
+                xz[2 * i + 1] = s.z[i];
+            }
+            write_array(c, gid, "xz", xz, "m", 2);
+        }
+        Handle b = create_group(c, gid, "boundary");
+        write_array(c, b.get(), "segments", s.segments, "m", 4);
+        write_array(c, b.get(), "segment_body", s.segment_body, "1");
+        write_strings(c, b.get(), "body_names", s.body_names, false);
+
+        // Grow the shared point numbering if this snapshot has more points than any before.
+        Handle ds = c.own(H5Dopen2(file_, "/xdmf/point_index", H5P_DEFAULT), H5Dclose,
+                          "cannot open /xdmf/point_index");
+        Handle space = c.own(H5Dget_space(ds.get()), H5Sclose, "cannot get a dataspace");
+        hsize_t have = 0;
+        H5Sget_simple_extent_dims(space.get(), &have, nullptr);
+        const hsize_t need = std::max<hsize_t>(n, 2 * m);
+        if (need > have) {
+            c.check(H5Dset_extent(ds.get(), &need), "cannot extend /xdmf/point_index");
+            Handle fspace = c.own(H5Dget_space(ds.get()), H5Sclose, "cannot get a dataspace");
+            const hsize_t start = have, count = need - have;
+            c.check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr),
+                    "cannot select in /xdmf/point_index");
+            Handle mspace = c.own(H5Screate_simple(1, &count, nullptr), H5Sclose, "cannot create a dataspace");
+            std::vector<std::int32_t> idx(count);
+            for (hsize_t i = 0; i < count; ++i) idx[i] = std::int32_t(have + i);
+            c.check(H5Dwrite(ds.get(), H5T_NATIVE_INT32, mspace.get(), fspace.get(), H5P_DEFAULT, idx.data()),
+                    "cannot write /xdmf/point_index");
+        }
+        c.check(H5Fflush(file_, H5F_SCOPE_LOCAL), "cannot flush after writing " + where);
+    } catch (...) {
+        // Leave no half-written group behind, so the numbering stays without gaps.
+        H5Ldelete(snaps.get(), name.c_str(), H5P_DEFAULT);
+        H5Eclear2(H5E_DEFAULT);
+        throw;
+    }
+    snapshots_.push_back({name, s.time_ka, n, m});
+    write_xdmf();
+}
+
+void RunWriter::write_xdmf() const {
+    const std::string h5 = xml_escape(base_name(h5_path_));
+    std::ostringstream x;
+    x.precision(17);
+    hsize_t index_len = 0;
+    for (const auto &e : snapshots_) index_len = std::max<hsize_t>(index_len, std::max(e.discs, 2 * e.segments));
+    auto item = [&](std::ostream &o, const std::string &dims, const char *type, int precision,
+                    const std::string &path) {
+        o << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\""
+          << precision << "\" Format=\"HDF\">" << h5 << ":" << path << "</DataItem>";
+    };
+    auto index_slab = [&](std::ostream &o, const std::string &dims, std::size_t count) {
+        o << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\" Type=\"HyperSlab\">"
+          << "<DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 " << count << "</DataItem>";
+        item(o, std::to_string(index_len), "Int", 4, "/xdmf/point_index");
+        o << "</DataItem>";
+    };
+    x << "<?xml version=\"1.0\" ?>\n"
+      << "<!-- sedem run index for " << h5 << " (ParaView: open this file). Layout: "
+      << "docs/output-format.md. Times are in ka. -->\n"
+      << "<Xdmf Version=\"3.0\">\n <Domain>\n";
+    // One temporal collection whose steps are spatial collections of a "discs" grid and a
+    // "boundary" grid. (Two temporal collections side by side lose their time steps in ParaView's
+    // XDMF2 reader as soon as their time sets differ, e.g. a first snapshot without discs.)
+    // An empty discs or boundary grid is left out: the XDMF2 reader cannot read zero-length
+    // geometry.
+    x << "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto &e : snapshots_) {
+        const std::string p = "/snapshots/" + e.name + "/";
+        x << "   <Grid Name=\"snapshot_" << e.name
+          << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "    <Time Value=\"" << e.time_ka << "\"/>\n";
+        if (e.discs > 0) {
+            const std::string n = std::to_string(e.discs);
+            x << "    <Grid Name=\"discs\" GridType=\"Uniform\">\n"
+              << "     <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+              << "\" NodesPerElement=\"1\">";
+            index_slab(x, n, e.discs);
+            x << "</Topology>\n     <Geometry GeometryType=\"XY\">";
+            item(x, n + " 2", "Float", 8, p + "xz");
+            x << "</Geometry>\n";
+            const struct {
+                const char *name, *type;
+                int precision;
+            } attrs[] = {{"radius", "Float", 8}, {"id", "UInt", 8},
+                         {"vx", "Float", 8},     {"vz", "Float", 8},
+                         {"deposition_time_ka", "Float", 8},
+                         {"material", "Int", 4}, {"package", "Int", 4},
+                         {"packet", "Int", 4}};
+            for (const auto &a : attrs) {
+                x << "     <Attribute Name=\"" << a.name << "\" AttributeType=\"Scalar\" Center=\"Node\">";
+                item(x, n, a.type, a.precision, p + a.name);
+                x << "</Attribute>\n";
+            }
+            x << "    </Grid>\n";
+        }
+        if (e.segments > 0) {
+            const std::string m = std::to_string(e.segments);
+            x << "    <Grid Name=\"boundary\" GridType=\"Uniform\">\n"
+              << "     <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << m
+              << "\" NodesPerElement=\"2\">";
+            index_slab(x, m + " 2", 2 * e.segments);
+            // segments (m x 4: x0 z0 x1 z1) read as 2m interleaved XY points.
+            x << "</Topology>\n     <Geometry GeometryType=\"XY\">";
+            item(x, m + " 4", "Float", 8, p + "boundary/segments");
+            x << "</Geometry>\n     <Attribute Name=\"segment_body\" AttributeType=\"Scalar\" Center=\"Cell\">";
+            item(x, m, "Int", 4, p + "boundary/segment_body");
+            x << "</Attribute>\n    </Grid>\n";
+        }
+        x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+
+    // Replace atomically, so a viewer never sees half a file.
+    const std::string tmp = xdmf_path_ + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << x.str();
+        out.close();
+        if (!out)
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "XDMF file '", tmp, "' (beside HDF5 run file '", h5_path_,
+                 "'): cannot write: ", std::strerror(errno));
+    }
+    if (std::rename(tmp.c_str(), xdmf_path_.c_str()) != 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "XDMF file '", xdmf_path_, "' (beside HDF5 run file '",
+             h5_path_, "'): cannot replace: ", std::strerror(errno));
+}
+
+// =============================================================================================
+
+std::size_t snapshot_count(const std::string &h5_path) {
+    QuietHdf5 quiet;
+    Handle f = open_for_reading(h5_path);
+    return count_snapshots(Ctx{h5_path, SEDEM_ERR_INVALID_ARGUMENT}, f.get());
+}
+
+RunMetadata read_metadata(const std::string &h5_path) {
+    QuietHdf5 quiet;
+    Ctx c{h5_path, SEDEM_ERR_INVALID_ARGUMENT};
+    Handle f = open_for_reading(h5_path);
+    Handle run = c.own(H5Gopen2(f.get(), "run", H5P_DEFAULT), H5Gclose, "missing group /run");
+    RunMetadata m;
+    m.library_version = read_string_attr(c, run.get(), "library_version");
+    m.start_time_utc = read_string_attr(c, run.get(), "start_time_utc");
+    m.scene_path = read_string_attr(c, run.get(), "scene_path");
+    m.seed = read_scalar_attr<std::uint64_t>(c, run.get(), "seed");
+    m.model_seconds_per_ka = read_scalar_attr<double>(c, run.get(), "model_seconds_per_ka");
+    m.packet_ka = read_scalar_attr<double>(c, run.get(), "packet_ka");
+    m.duration_ka = read_scalar_attr<double>(c, run.get(), "duration_ka");
+    const auto text = read_strings(c, run.get(), "/run", "scene_text");
+    m.scene_text = text.empty() ? std::string() : text.front();
+    return m;
+}
+
+SnapshotData read_snapshot(const std::string &h5_path, std::size_t index) {
+    QuietHdf5 quiet;
+    Ctx c{h5_path, SEDEM_ERR_INVALID_ARGUMENT};
+    Handle f = open_for_reading(h5_path);
+    const std::size_t count = count_snapshots(c, f.get());
+    if (index >= count)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", h5_path, "': no snapshot ", index,
+             " (the file has ", count, count == 1 ? " snapshot" : " snapshots", ")");
+    const std::string where = "/snapshots/" + snapshot_name(index);
+    Handle g = c.own(H5Gopen2(f.get(), where.c_str(), H5P_DEFAULT), H5Gclose, "cannot open " + where);
+    const hid_t gid = g.get();
+    SnapshotData s;
+    s.time_ka = read_scalar_attr<double>(c, gid, "time_ka");
+    s.model_time_s = read_scalar_attr<double>(c, gid, "model_time_s");
+    s.sea_level_m = read_scalar_attr<double>(c, gid, "sea_level_m");
+    s.step = read_scalar_attr<std::uint64_t>(c, gid, "step");
+    s.id = read_array<std::uint64_t>(c, gid, where, "id");
+    s.x = read_array<double>(c, gid, where, "x");
+    s.z = read_array<double>(c, gid, where, "z");
+    s.radius = read_array<double>(c, gid, where, "radius");
+    s.vx = read_array<double>(c, gid, where, "vx");
+    s.vz = read_array<double>(c, gid, where, "vz");
+    s.deposition_time_ka = read_array<double>(c, gid, where, "deposition_time_ka");
+    s.material = read_array<std::int32_t>(c, gid, where, "material");
+    s.package = read_array<std::int32_t>(c, gid, where, "package");
+    s.packet = read_array<std::int32_t>(c, gid, where, "packet");
+    const std::string bw = where + "/boundary";
+    Handle b = c.own(H5Gopen2(gid, "boundary", H5P_DEFAULT), H5Gclose, "missing group " + bw);
+    s.segments = read_array<double>(c, b.get(), bw, "segments", 4);
+    s.segment_body = read_array<std::int32_t>(c, b.get(), bw, "segment_body");
+    s.body_names = read_strings(c, b.get(), bw, "body_names");
+    return s;
+}
+
+std::string read_string_attribute(const std::string &h5_path, const std::string &object_path,
+                                  const std::string &name) {
+    QuietHdf5 quiet;
+    Ctx c{h5_path, SEDEM_ERR_INVALID_ARGUMENT};
+    Handle fapl = file_access(c);
+    Handle f = c.own(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose,
+                     "cannot open for reading");
+    Handle obj = c.own(H5Oopen(f.get(), object_path.c_str(), H5P_DEFAULT), H5Oclose,
+                       "no object '" + object_path + "'");
+    return read_string_attr(c, obj.get(), name.c_str());
+}
+
+}  // namespace sedem::io

@@ -1,0 +1,96 @@
+// Run output: one HDF5 file per run (metadata + a snapshot group per output time) and an XDMF
+// file beside it so ParaView opens the time series. The layout is documented in
+// docs/output-format.md; tools/plot_delta.py reads the same layout.
+//
+// Errors (file cannot be created or read, inconsistent SnapshotData, missing snapshot index,
+// failed HDF5 call) throw sedem::Error with a message naming the file.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sedem::io {
+
+// Format version written to the root attribute `format_version`; bumped when the layout changes
+// incompatibly.
+inline constexpr int kFormatVersion = 1;
+
+struct RunMetadata {
+    std::string scene_text;       // the scene file's full text (YAML), as run
+    std::string scene_path;       // where it was read from ("" if built by a host)
+    std::string library_version;  // e.g. "0.1.0"
+    std::string start_time_utc;   // ISO 8601, e.g. "2025-01-31T12:00:00Z"
+    std::uint64_t seed = 0;
+    double model_seconds_per_ka = 0.0;  // time compression (s of model time per ka)
+    double packet_ka = 0.0;             // deposition-packet length used for colouring (ka)
+    double duration_ka = 0.0;           // planned run length (ka)
+};
+
+// One output time. Per-disc arrays (id ... packet) all have one entry per disc, in the same order
+// (ascending id when taken from the simulator). Boundary: segments holds x0 z0 x1 z1 per segment,
+// segment_body the index of each segment's body in body_names.
+struct SnapshotData {
+    double time_ka = 0.0;       // geological time (ka)
+    double model_time_s = 0.0;  // simulator time (s)
+    double sea_level_m = 0.0;   // sea level elevation (m)
+    std::uint64_t step = 0;     // simulator step count
+    std::vector<std::uint64_t> id;
+    std::vector<double> x, z, radius, vx, vz, deposition_time_ka;
+    std::vector<std::int32_t> material, package, packet;
+    std::vector<double> segments;  // x0 z0 x1 z1 per segment (m)
+    std::vector<std::int32_t> segment_body;
+    std::vector<std::string> body_names;
+
+    std::size_t disc_count() const { return id.size(); }
+    std::size_t segment_count() const { return segment_body.size(); }
+};
+
+// Writes a run file. The constructor creates (truncates) h5_path and writes the metadata; each
+// write() adds /snapshots/NNNNNN, flushes the file and rewrites <stem>.xdmf beside it, so a run
+// that dies keeps every snapshot it completed. Not copyable; not thread-safe (one writer per
+// file, calls from one thread).
+class RunWriter {
+public:
+    RunWriter(const std::string &h5_path, const RunMetadata &meta);
+    RunWriter(const RunWriter &) = delete;
+    RunWriter &operator=(const RunWriter &) = delete;
+    ~RunWriter();  // closes the file if close() was not called (never throws)
+
+    // Validates s (all per-disc arrays the same length, segments 4 values each, one body index
+    // per segment, times finite and not decreasing) before writing anything.
+    void write(const SnapshotData &s);
+    // Closes the file; further write() calls throw. Idempotent.
+    void close();
+
+    const std::string &h5_path() const { return h5_path_; }
+    const std::string &xdmf_path() const { return xdmf_path_; }
+    std::size_t snapshot_count() const { return snapshots_.size(); }
+
+private:
+    struct Entry {
+        std::string name;
+        double time_ka;
+        std::size_t discs, segments;
+    };
+    void write_xdmf() const;
+
+    std::string h5_path_, xdmf_path_;
+    std::int64_t file_ = -1;  // hid_t
+    std::vector<Entry> snapshots_;
+};
+
+// Path of the XDMF file written beside an HDF5 run file: the same path with its extension
+// replaced by ".xdmf" ("run.h5" -> "run.xdmf").
+std::string xdmf_path_for(const std::string &h5_path);
+
+// Readers (open the file read-only for each call; safe on a file a RunWriter in the same process
+// still has open).
+std::size_t snapshot_count(const std::string &h5_path);
+SnapshotData read_snapshot(const std::string &h5_path, std::size_t index);
+RunMetadata read_metadata(const std::string &h5_path);
+// A string attribute of any object, e.g. ("/snapshots/000000/x", "units") -> "m".
+std::string read_string_attribute(const std::string &h5_path, const std::string &object_path,
+                                  const std::string &name);
+
+}  // namespace sedem::io

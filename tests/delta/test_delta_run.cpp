@@ -1,0 +1,176 @@
+// Delta runs (lib/delta): fault and tilt kinematics, schedules, settle pauses, area balance,
+// reproducibility.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "delta/delta_run.hpp"
+
+using namespace sedem;
+using namespace sedem::delta;
+
+namespace {
+// A small fault-bounded basin at coarse resolution: footwall at z = 0 for x < 0, a 60 degree fault,
+// hanging-wall floor at z = -80 m, a far wall at x = 1500 m.
+scene::SceneSpec small_fault_scene() {
+    scene::SceneSpec s;
+    s.domain_min = {-600, -1500};
+    s.domain_max = {1600, 600};
+    s.viscous_damping = 1e5;
+    s.effects = {"viscous_damping", "body_motion"};
+    s.threads = 1;
+    s.seed = 42;
+    scene::MaterialSpec m;
+    m.name = "gravel";
+    m.normal_stiffness = 1e9;
+    m.shear_stiffness = 2.0 / 7.0 * 1e9;
+    m.friction = 0.3;
+    s.materials = {m};
+    scene::BodySpec fw;
+    fw.name = "footwall";
+    fw.polylines = {{{-500, 0}, {0, 0}, {577.35, -1000}}};
+    scene::BodySpec hw;
+    hw.name = "hanging_wall";
+    hw.polylines = {{{46.19, -80}, {1500, -80}, {1500, 400}}};
+    s.bodies = {fw, hw};
+    s.fault.enabled = true;
+    s.fault.hanging_wall = "hanging_wall";
+    s.fault.dip_deg = 60;
+    s.fault.dip_direction = 1;
+    s.fault.slip_rate = {{0.0, 2.0}};
+    s.sea_level = {0.0, 0.4};
+    s.supply.area_per_ka = 1000.0;
+    s.supply.package_interval_ka = 10.0;
+    s.supply.radius.distribution = "uniform";
+    s.supply.radius.min = 20.0;
+    s.supply.radius.max = 30.0;
+    s.supply.material = "gravel";
+    s.time.duration_ka = 60.0;
+    s.time.model_seconds_per_ka = 1.0;
+    s.time.settle_model_seconds = 2.0;
+    s.time.output_ka = {30.0, 60.0};
+    s.time.packet_ka = 20.0;
+    return s;
+}
+
+void hanging_wall_offset(const DeltaRun &r, double &dx, double &dz) {
+    // The hanging wall's first vertex started at (46.19, -80).
+    const Segments &sg = r.simulation().segments();
+    for (std::size_t k = 0; k < sg.size(); ++k)
+        if (sg.body[k] == r.hanging_wall_body()) {
+            dx = sg.ax[k] - 46.19;
+            dz = sg.ay[k] + 80.0;
+            return;
+        }
+}
+}  // namespace
+
+// 60 degree fault slipping 2 m/ka: the hanging wall moves 1.000 m across and 1.732 m down per ka.
+TEST(DeltaRun, FaultDisplacementPerKa) {
+    scene::SceneSpec s = small_fault_scene();
+    s.supply.area_per_ka = 0.0;  // kinematics only
+    DeltaRun run(s);
+    run.run_until(25.0);
+    double dx, dz;
+    hanging_wall_offset(run, dx, dz);
+    EXPECT_NEAR(dx / 25.0, 1.000, 1e-9);
+    EXPECT_NEAR(dz / 25.0, -1.732050808, 1e-9);
+}
+
+// Slip-rate changes take effect exactly at their time; settle pauses add no slip.
+TEST(DeltaRun, SlipRateChangesAtItsTime) {
+    scene::SceneSpec s = small_fault_scene();
+    s.supply.area_per_ka = 0.0;
+    s.fault.slip_rate = {{0.0, 2.0}, {25.0, 4.0}};
+    s.time.output_ka = {};
+    DeltaRun run(s);
+    run.run_until(25.0);
+    double dx, dz;
+    hanging_wall_offset(run, dx, dz);
+    EXPECT_NEAR(dx, 25.0 * 2.0 * 0.5, 1e-9);
+    EXPECT_DOUBLE_EQ(run.slip_rate_at(24.999), 2.0);
+    EXPECT_DOUBLE_EQ(run.slip_rate_at(25.0), 4.0);
+    run.run_until(35.0);
+    hanging_wall_offset(run, dx, dz);
+    EXPECT_NEAR(dx, (25.0 * 2.0 + 10.0 * 4.0) * 0.5, 1e-9);
+}
+
+// During the settle pause after a package the boundaries stand still and geological time (and
+// sea level) does not advance, though model time does.
+TEST(DeltaRun, MotionPausedWhileSettling) {
+    scene::SceneSpec s = small_fault_scene();
+    DeltaRun run(s);
+    run.run_until(0.0);  // places package 0 and settles
+    ASSERT_EQ(run.packages().size(), 1u);
+    EXPECT_TRUE(run.settling());
+    EXPECT_NEAR(run.simulation().time(), s.time.settle_model_seconds, 1e-12);
+    EXPECT_EQ(run.time_ka(), 0.0);
+    double dx, dz;
+    hanging_wall_offset(run, dx, dz);
+    EXPECT_EQ(dx, 0.0);
+    EXPECT_EQ(dz, 0.0);
+    EXPECT_GT(run.simulation().disc_count(), 0u);
+    run.run_until(10.0);
+    hanging_wall_offset(run, dx, dz);
+    EXPECT_NEAR(dx, 10.0, 1e-9);  // 10 ka at 2 m/ka, half across
+    // model time: two settles plus 10 ka of motion at 1 s/ka
+    EXPECT_NEAR(run.simulation().time(), 2 * s.time.settle_model_seconds + 10.0, 1e-9);
+}
+
+// Tilt: the body turns by rate x time exactly (settles excluded), about its hinge.
+TEST(DeltaRun, TiltAngleExact) {
+    scene::SceneSpec s = small_fault_scene();
+    s.fault.enabled = false;
+    s.supply.area_per_ka = 0.0;
+    s.tilt.enabled = true;
+    s.tilt.body = "hanging_wall";
+    s.tilt.hinge = {46.19, -80};
+    s.tilt.rate_deg_per_ka = 17.0 / 500.0;
+    DeltaRun run(s);
+    run.run_until(50.0);
+    const Body &b = run.simulation().body(run.tilt_body());
+    EXPECT_NEAR(b.angle, -50.0 * 17.0 / 500.0 * M_PI / 180.0, 1e-12);  // +x side down
+    const Segments &sg = run.simulation().segments();
+    for (std::size_t k = 0; k < sg.size(); ++k)
+        if (sg.body[k] == run.tilt_body()) {
+            EXPECT_NEAR(sg.ax[k], 46.19, 1e-9);  // the hinge vertex stays
+            EXPECT_NEAR(sg.ay[k], -80.0, 1e-9);
+            break;
+        }
+}
+
+// Deposited area equals supplied area to within one disc over the run; every disc is recorded
+// with its deposition time, package and packet.
+TEST(DeltaRun, AreaBalanceAndRecords) {
+    const scene::SceneSpec s = small_fault_scene();
+    DeltaRun run(s);
+    std::vector<double> outputs;
+    run.run_until(60.0, [&](double t) { outputs.push_back(t); });
+    EXPECT_EQ(outputs, (std::vector<double>{30.0, 60.0}));
+    EXPECT_EQ(run.packages().size(), 6u);  // at 0, 10, ..., 50 ka
+    EXPECT_NEAR(run.area_supplied_m2(), 60.0 * 1000.0, 1e-6);
+    EXPECT_LT(std::fabs(run.area_placed_m2() - run.area_supplied_m2()), M_PI * 30.0 * 30.0);
+    EXPECT_EQ(run.area_unplaced_m2(), 0.0);
+    const io::SnapshotData snap = run.snapshot();
+    ASSERT_EQ(snap.id.size(), run.simulation().disc_count());
+    for (std::size_t k = 0; k < snap.id.size(); ++k) {
+        EXPECT_EQ(snap.deposition_time_ka[k], 10.0 * snap.package[k]);
+        EXPECT_EQ(snap.packet[k], static_cast<int>(snap.deposition_time_ka[k] / 20.0));
+    }
+}
+
+TEST(DeltaRun, SameSeedSameRun) {
+    const scene::SceneSpec s = small_fault_scene();
+    DeltaRun a(s), b(s);
+    a.run_until(30.0);
+    b.run_until(30.0);
+    const io::SnapshotData sa = a.snapshot(), sb = b.snapshot();
+    ASSERT_EQ(sa.x.size(), sb.x.size());
+    EXPECT_EQ(sa.x, sb.x);
+    EXPECT_EQ(sa.z, sb.z);
+    scene::SceneSpec other = s;
+    other.seed = 43;
+    DeltaRun c(other);
+    c.run_until(30.0);
+    EXPECT_NE(c.snapshot().x, sa.x);
+}

@@ -1,0 +1,87 @@
+#include "scene_test_util.hpp"
+
+#include <sstream>
+
+namespace sedem::scene::test {
+
+namespace {
+
+struct Diff {
+    std::string first;
+    template <class T> void eq(const std::string &what, const T &a, const T &b) {
+        if (first.empty() && !(a == b)) first = what;
+    }
+};
+
+}  // namespace
+
+std::string first_difference(const SceneSpec &a, const SceneSpec &b) {
+    Diff d;
+    d.eq("description", a.description, b.description);
+    d.eq("domain_min", a.domain_min, b.domain_min);
+    d.eq("domain_max", a.domain_max, b.domain_max);
+    d.eq("gravity", a.gravity, b.gravity);
+    d.eq("viscous_damping", a.viscous_damping, b.viscous_damping);
+    d.eq("effects", a.effects, b.effects);
+    d.eq("threads", a.threads, b.threads);
+    d.eq("seed", a.seed, b.seed);
+    d.eq("materials.size", a.materials.size(), b.materials.size());
+    for (std::size_t i = 0; d.first.empty() && i < a.materials.size(); ++i) {
+        const auto &x = a.materials[i], &y = b.materials[i];
+        const std::string p = "materials[" + std::to_string(i) + "].";
+        d.eq(p + "name", x.name, y.name);
+        d.eq(p + "density", x.density, y.density);
+        d.eq(p + "normal_stiffness", x.normal_stiffness, y.normal_stiffness);
+        d.eq(p + "shear_stiffness", x.shear_stiffness, y.shear_stiffness);
+        d.eq(p + "friction", x.friction, y.friction);
+        d.eq(p + "normal_damping_ratio", x.normal_damping_ratio, y.normal_damping_ratio);
+    }
+    d.eq("bodies.size", a.bodies.size(), b.bodies.size());
+    for (std::size_t i = 0; d.first.empty() && i < a.bodies.size(); ++i) {
+        const auto &x = a.bodies[i], &y = b.bodies[i];
+        const std::string p = "bodies[" + std::to_string(i) + "].";
+        d.eq(p + "name", x.name, y.name);
+        d.eq(p + "friction", x.friction, y.friction);
+        d.eq(p + "polylines", x.polylines, y.polylines);
+        d.eq(p + "closed", x.closed, y.closed);
+    }
+    d.eq("fault.enabled", a.fault.enabled, b.fault.enabled);
+    d.eq("fault.hanging_wall", a.fault.hanging_wall, b.fault.hanging_wall);
+    d.eq("fault.trace", a.fault.trace, b.fault.trace);
+    d.eq("fault.dip_deg", a.fault.dip_deg, b.fault.dip_deg);
+    d.eq("fault.dip_direction", a.fault.dip_direction, b.fault.dip_direction);
+    d.eq("fault.slip_rate.size", a.fault.slip_rate.size(), b.fault.slip_rate.size());
+    for (std::size_t i = 0; d.first.empty() && i < a.fault.slip_rate.size(); ++i) {
+        d.eq("fault.slip_rate.from_ka", a.fault.slip_rate[i].from_ka, b.fault.slip_rate[i].from_ka);
+        d.eq("fault.slip_rate.rate", a.fault.slip_rate[i].rate, b.fault.slip_rate[i].rate);
+    }
+    d.eq("tilt.enabled", a.tilt.enabled, b.tilt.enabled);
+    d.eq("tilt.body", a.tilt.body, b.tilt.body);
+    d.eq("tilt.hinge", a.tilt.hinge, b.tilt.hinge);
+    d.eq("tilt.rate_deg_per_ka", a.tilt.rate_deg_per_ka, b.tilt.rate_deg_per_ka);
+    d.eq("sea_level.initial", a.sea_level.initial, b.sea_level.initial);
+    d.eq("sea_level.rate", a.sea_level.rate, b.sea_level.rate);
+    d.eq("supply.area_per_ka", a.supply.area_per_ka, b.supply.area_per_ka);
+    d.eq("supply.package_interval_ka", a.supply.package_interval_ka, b.supply.package_interval_ka);
+    d.eq("supply.radius.distribution", a.supply.radius.distribution, b.supply.radius.distribution);
+    d.eq("supply.radius.min", a.supply.radius.min, b.supply.radius.min);
+    d.eq("supply.radius.max", a.supply.radius.max, b.supply.radius.max);
+    d.eq("supply.radius.mean", a.supply.radius.mean, b.supply.radius.mean);
+    d.eq("supply.radius.radii", a.supply.radius.radii, b.supply.radius.radii);
+    d.eq("supply.radius.weights", a.supply.radius.weights, b.supply.radius.weights);
+    d.eq("supply.material", a.supply.material, b.supply.material);
+    d.eq("supply.placement", a.supply.placement, b.supply.placement);
+    d.eq("supply.direction", a.supply.direction, b.supply.direction);
+    d.eq("supply.wave_base", a.supply.wave_base, b.supply.wave_base);
+    d.eq("supply.x_range", a.supply.x_range, b.supply.x_range);
+    d.eq("time.duration_ka", a.time.duration_ka, b.time.duration_ka);
+    d.eq("time.model_seconds_per_ka", a.time.model_seconds_per_ka, b.time.model_seconds_per_ka);
+    d.eq("time.settle_model_seconds", a.time.settle_model_seconds, b.time.settle_model_seconds);
+    d.eq("time.output_ka", a.time.output_ka, b.time.output_ka);
+    d.eq("time.packet_ka", a.time.packet_ka, b.time.packet_ka);
+    return d.first;
+}
+
+std::string example(const std::string &file) { return std::string(SEDEM_SCENES_DIR) + "/" + file; }
+
+}  // namespace sedem::scene::test

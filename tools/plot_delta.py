@@ -1,0 +1,289 @@
+"""Render the paper-like delta figure (Hardy 2018, Figures 2-6) from a sedem run file (HDF5).
+
+One panel per output time, stacked top to bottom: discs drawn as true circles coloured by
+deposition packet (alternating yellow/red bands like the paper's, or a cyclic palette), basement
+segments as thick black lines, sea level in blue, a distance scale bar, equal aspect (no vertical
+exaggeration) and a panel label "(a) 100 ka". The file layout is docs/output-format.md.
+
+usage: plot_delta.py RUN.h5 OUT.png [--times 100 200 ...] [--packet-ka 40] [options]
+
+Without --times every snapshot is drawn; with it, the snapshot nearest each requested time.
+Without --packet-ka the packet numbers stored in the file are used; with it, packets are
+recomputed from each disc's deposition time (packet = floor(deposition_time_ka / packet_ka)).
+
+As a library: plot_delta(run_path, out_path, times=..., brinks=...) where `brinks` (the hook the
+analysis work fills) gives the delta-brink positions to mark with short vertical lines, either a
+mapping {time_ka: [x, ...]} or a callable taking the snapshot dict and returning [x, ...]; an
+entry may also be (x, z) to place the marker's foot at z instead of at sea level.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Callable, Iterable, Mapping, Sequence, Union
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
+from matplotlib.font_manager import FontProperties  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar  # noqa: E402
+
+try:
+    import h5py
+except ImportError:  # pragma: no cover - reported by main()
+    h5py = None
+
+# The paper's alternating packet colours (yellow and red), and a cyclic palette of contrasting
+# colours for when neighbouring packets should be told apart further back in time.
+PAPER_PALETTE = ("#f3d23c", "#c9312b")
+CYCLIC_PALETTE = ("#f3d23c", "#c9312b", "#3a78b5", "#5aa845", "#8e5aa8", "#e98b2a")
+PRE_EXISTING_COLOUR = "#9a9a9a"  # packet < 0 (e.g. discs present before deposition began)
+SEA_COLOUR = "#1f5fd6"
+
+BrinkSpec = Union[
+    None,
+    Mapping[float, Iterable[Union[float, Sequence[float]]]],
+    Callable[[dict], Iterable[Union[float, Sequence[float]]]],
+]
+
+
+class RunFileError(Exception):
+    """The file is missing, not a sedem run file, or lacks what the figure needs."""
+
+
+def _text(value) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def _open(path: str):
+    if h5py is None:
+        raise RunFileError("h5py is not installed (it is in scripts/install-deps.sh's venv)")
+    try:
+        # No lock: a run that is still writing can be plotted (see docs/output-format.md).
+        f = h5py.File(path, "r", locking=False)
+    except OSError as e:
+        raise RunFileError(f"{path}: cannot open as HDF5 ({e})") from e
+    if _text(f.attrs.get("format", "")) != "sedem-run":
+        f.close()
+        raise RunFileError(f"{path}: not a sedem run file (root attribute format != 'sedem-run')")
+    return f
+
+
+def _metadata(f) -> dict:
+    run = f["run"]
+    meta = {k: _text(v) if isinstance(v, (bytes, str)) else (v.item() if hasattr(v, "item") else v)
+            for k, v in run.attrs.items()}
+    if "scene_text" in run:
+        meta["scene_text"] = _text(run["scene_text"][()])
+    return meta
+
+
+def _snapshot_times(f) -> list[tuple[str, float]]:
+    group = f.get("snapshots")
+    if group is None:
+        return []
+    return [(name, float(group[name].attrs["time_ka"])) for name in sorted(group.keys())]
+
+
+def _load_snapshot(f, name: str) -> dict:
+    g = f["snapshots"][name]
+    s = {k: float(g.attrs[k]) for k in ("time_ka", "model_time_s", "sea_level_m")}
+    s["step"] = int(g.attrs["step"])
+    s["name"] = name
+    for k in ("id", "x", "z", "radius", "vx", "vz", "deposition_time_ka", "material", "package",
+              "packet"):
+        s[k] = g[k][()]
+    b = g["boundary"]
+    s["segments"] = np.asarray(b["segments"][()], dtype=float).reshape(-1, 4)
+    s["segment_body"] = b["segment_body"][()]
+    s["body_names"] = [_text(n) for n in b["body_names"][()]]
+    return s
+
+
+def read_run(path: str, times: Sequence[float] | None = None) -> tuple[dict, list[dict]]:
+    """Metadata and snapshots (dicts of numpy arrays and scalars): every snapshot in file order,
+    or only the one nearest each of `times` (in the order requested). Only those are loaded."""
+    f = _open(path)
+    try:
+        with f:
+            index = _snapshot_times(f)
+            if not index:
+                raise RunFileError(f"{path}: the run file has no snapshots")
+            if times:
+                have = np.array([t for _, t in index])
+                names = [index[int(np.argmin(np.abs(have - t)))][0] for t in times]
+            else:
+                names = [n for n, _ in index]
+            return _metadata(f), [_load_snapshot(f, n) for n in names]
+    except KeyError as e:
+        raise RunFileError(f"{path}: missing {e} (not the layout of docs/output-format.md)") from e
+
+
+def packet_of(snap: dict, packet_ka: float | None) -> np.ndarray:
+    """Packet number per disc: stored, or recomputed from deposition time."""
+    if packet_ka is None:
+        return np.asarray(snap["packet"], dtype=np.int64)
+    if not packet_ka > 0:
+        raise ValueError(f"packet_ka must be positive, got {packet_ka}")
+    return np.floor(np.asarray(snap["deposition_time_ka"]) / packet_ka).astype(np.int64)
+
+
+def packet_colours(packet: np.ndarray, palette: Sequence[str]) -> list[str]:
+    return [PRE_EXISTING_COLOUR if p < 0 else palette[int(p) % len(palette)] for p in packet]
+
+
+def _extent(snaps: list[dict]) -> tuple[float, float, float, float]:
+    """Common x and z limits for all panels: deposits, sea level and the basement's x range."""
+    xs, zs = [], []
+    for s in snaps:
+        if len(s["x"]):
+            r = np.asarray(s["radius"])
+            xs += [np.min(s["x"] - r), np.max(s["x"] + r)]
+            zs += [np.min(s["z"] - r), np.max(s["z"] + r)]
+        zs.append(s["sea_level_m"])
+        if len(s["segments"]):
+            seg = s["segments"]
+            xs += [seg[:, [0, 2]].min(), seg[:, [0, 2]].max()]
+    if not any(len(s["x"]) for s in snaps):
+        # No deposits anywhere: frame the whole basement instead.
+        for s in snaps:
+            if len(s["segments"]):
+                zs += [s["segments"][:, [1, 3]].min(), s["segments"][:, [1, 3]].max()]
+    if not xs:
+        xs = [0.0, 1.0]
+    x0, x1, z0, z1 = min(xs), max(xs), min(zs), max(zs)
+    dx = max(x1 - x0, 1.0)
+    dz = max(z1 - z0, 1.0)
+    pad_z = max(0.12 * dz, 0.01 * dx)
+    return x0 - 0.01 * dx, x1 + 0.01 * dx, z0 - pad_z, z1 + pad_z
+
+
+def _nice_length(span: float) -> float:
+    """A round scale-bar length of about a fifth of the panel width."""
+    target = span / 5.0
+    p = 10.0 ** math.floor(math.log10(target))
+    for m in (5.0, 2.0, 1.0):
+        if m * p <= target:
+            return m * p
+    return p
+
+
+def _brinks_for(brinks: BrinkSpec, snap: dict) -> list[tuple[float, float | None]]:
+    if brinks is None:
+        return []
+    if callable(brinks):
+        items = brinks(snap)
+    else:
+        items = None
+        for t, v in brinks.items():
+            if math.isclose(float(t), snap["time_ka"], rel_tol=0.0, abs_tol=1e-6):
+                items = v
+        items = items or []
+    out = []
+    for it in items:
+        if isinstance(it, (tuple, list, np.ndarray)) and len(it) == 2:
+            out.append((float(it[0]), float(it[1])))
+        else:
+            out.append((float(it), None))
+    return out
+
+
+def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = None,
+               packet_ka: float | None = None, brinks: BrinkSpec = None,
+               palette: Sequence[str] = PAPER_PALETTE, xlim: Sequence[float] | None = None,
+               zlim: Sequence[float] | None = None, scale_m: float | None = None,
+               width_in: float = 10.0, dpi: int = 150, title: str | None = None) -> list[float]:
+    """Draw the figure to out_path; returns the times (ka) of the panels drawn."""
+    _, chosen = read_run(run_path, times)
+    x0, x1, z0, z1 = _extent(chosen)
+    if xlim:
+        x0, x1 = xlim
+    if zlim:
+        z0, z1 = zlim
+    if not (x1 > x0 and z1 > z0):
+        raise ValueError(f"empty plot limits x=[{x0}, {x1}] z=[{z0}, {z1}]")
+    n = len(chosen)
+    panel_h = max(width_in * (z1 - z0) / (x1 - x0), 0.35)
+    fig_h = n * panel_h + 0.25 * (n + 1) + (0.35 if title else 0.0)
+    fig, axes = plt.subplots(n, 1, figsize=(width_in + 0.4, fig_h), squeeze=False)
+    axes = axes[:, 0]
+    bar = scale_m or _nice_length(x1 - x0)
+    marker_h = 0.08 * (z1 - z0)
+    for k, (ax, s) in enumerate(zip(axes, chosen)):
+        if len(s["x"]):
+            discs = PatchCollection(
+                [Circle((a, b), r) for a, b, r in zip(s["x"], s["z"], s["radius"])],
+                facecolors=packet_colours(packet_of(s, packet_ka), palette),
+                edgecolors="none", linewidths=0.0)
+            ax.add_collection(discs)
+        ax.axhline(s["sea_level_m"], color=SEA_COLOUR, linewidth=1.2, zorder=3)
+        if len(s["segments"]):
+            seg = s["segments"]
+            ax.add_collection(LineCollection(seg.reshape(-1, 2, 2), colors="black",
+                                             linewidths=2.5, capstyle="round", zorder=4))
+        for bx, bz in _brinks_for(brinks, s):
+            foot = s["sea_level_m"] if bz is None else bz
+            ax.plot([bx, bx], [foot, foot + marker_h], color="black", linewidth=1.5, zorder=5)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(z0, z1)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        for side in ax.spines.values():
+            side.set_linewidth(0.6)
+        ax.text(0.005, 0.96, f"({chr(ord('a') + k) if k < 26 else k + 1}) {s['time_ka']:g} ka",
+                transform=ax.transAxes, ha="left", va="top", fontsize=9, zorder=6,
+                bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
+        if k == n - 1:
+            label = f"{bar / 1000:g} km" if bar >= 1000 else f"{bar:g} m"
+            # Below the bottom panel's right corner, clear of the deposits and the basement.
+            ax.add_artist(AnchoredSizeBar(ax.transData, bar, label, loc="upper right", pad=0.1,
+                                          borderpad=0.0, sep=2, frameon=False, size_vertical=0,
+                                          fontproperties=FontProperties(size=8),
+                                          bbox_to_anchor=(1.0, -0.02),
+                                          bbox_transform=ax.transAxes))
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout(h_pad=0.4)
+    fig.savefig(out_path, dpi=dpi)
+    plt.close(fig)
+    return [s["time_ka"] for s in chosen]
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("run", help="run file (HDF5) written by sedem")
+    p.add_argument("out", help="figure to write (PNG, or any format matplotlib knows)")
+    p.add_argument("--times", type=float, nargs="+", metavar="KA",
+                   help="draw the snapshots nearest these times (ka); default: all")
+    p.add_argument("--packet-ka", type=float, metavar="KA",
+                   help="recompute packets from deposition time with this length (paper: 40)")
+    p.add_argument("--palette", choices=("paper", "cyclic"), default="paper",
+                   help="paper: alternating yellow/red; cyclic: six contrasting colours")
+    p.add_argument("--xlim", type=float, nargs=2, metavar=("X0", "X1"), help="x range (m)")
+    p.add_argument("--zlim", type=float, nargs=2, metavar=("Z0", "Z1"), help="z range (m)")
+    p.add_argument("--scale-m", type=float, help="scale bar length (m); default: a round fifth of the width")
+    p.add_argument("--width", type=float, default=10.0, help="panel width (inches)")
+    p.add_argument("--dpi", type=int, default=150)
+    p.add_argument("--title")
+    a = p.parse_args(argv)
+    palette = PAPER_PALETTE if a.palette == "paper" else CYCLIC_PALETTE
+    try:
+        drawn = plot_delta(a.run, a.out, times=a.times, packet_ka=a.packet_ka, palette=palette,
+                           xlim=a.xlim, zlim=a.zlim, scale_m=a.scale_m, width_in=a.width,
+                           dpi=a.dpi, title=a.title)
+    except (RunFileError, ValueError, KeyError) as e:
+        print(f"plot_delta.py: error: {e}", file=sys.stderr)
+        return 1
+    print(f"wrote {a.out}: {len(drawn)} panels at " + ", ".join(f"{t:g}" for t in drawn) + " ka")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

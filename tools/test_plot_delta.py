@@ -1,0 +1,129 @@
+"""pytest: tools/plot_delta.py draws the figure from a run file in the layout of
+docs/output-format.md (built here with h5py, so this runs without the C++ build)."""
+import os
+import sys
+
+import numpy as np
+import pytest
+
+h5py = pytest.importorskip("h5py")
+pytest.importorskip("matplotlib")
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_delta  # noqa: E402
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def write_run(path, times=(100.0, 200.0, 300.0), discs=40, fmt="sedem-run"):
+    """A small run file in sedem's layout: a wedge of discs over a faulted basement."""
+    rng = np.random.default_rng(1)
+    text = h5py.string_dtype()
+    with h5py.File(path, "w") as f:
+        f.attrs["format"] = fmt
+        f.attrs["format_version"] = np.int32(1)
+        run = f.create_group("run")
+        for k, v in dict(library_version="0.1.0", start_time_utc="2025-01-01T00:00:00Z",
+                         scene_path="scene.yaml").items():
+            run.attrs[k] = v
+        run.attrs["seed"] = np.uint64(3)
+        for k, v in dict(model_seconds_per_ka=79.49, packet_ka=40.0, duration_ka=500.0).items():
+            run.attrs[k] = v
+        run.create_dataset("scene_text", data="name: test\n", dtype=text).attrs["units"] = "1"
+        f.create_group("snapshots")
+        for k, t in enumerate(times):
+            n = discs * (k + 1)
+            g = f.create_group(f"snapshots/{k:06d}")
+            g.attrs["time_ka"] = t
+            g.attrs["model_time_s"] = t * 79.49
+            g.attrs["sea_level_m"] = 0.4 * t
+            g.attrs["step"] = np.uint64(1000 * (k + 1))
+            x = rng.uniform(0.0, 400.0 * (k + 1), n)
+            dep = np.sort(rng.uniform(0.0, t, n))
+            data = dict(id=(np.arange(n, dtype=np.uint64), "1"), x=(x, "m"),
+                        z=(-80.0 + rng.uniform(0.0, 60.0, n), "m"),
+                        radius=(rng.uniform(6.25, 15.625, n), "m"), vx=(np.zeros(n), "m/s"),
+                        vz=(np.zeros(n), "m/s"), deposition_time_ka=(dep, "ka"),
+                        material=(np.zeros(n, np.int32), "1"),
+                        package=(dep.astype(np.int32), "1"),
+                        packet=((dep // 40).astype(np.int32), "1"))
+            for name, (arr, units) in data.items():
+                g.create_dataset(name, data=arr).attrs["units"] = units
+            b = g.create_group("boundary")
+            b.create_dataset("segments", data=np.array([[-100.0, -80.0, 300.0, -80.0],
+                                                        [300.0, -80.0, 300.0 + 0.5 * t, -80.0 - 0.866 * t],
+                                                        [300.0 + 0.5 * t, -80.0 - 0.866 * t, 2000.0, -80.0 - 0.866 * t]])
+                             ).attrs["units"] = "m"
+            b.create_dataset("segment_body", data=np.array([0, 1, 1], np.int32)).attrs["units"] = "1"
+            b.create_dataset("body_names", data=["footwall", "hanging_wall"], dtype=text).attrs["units"] = "1"
+    return path
+
+
+def is_png(path):
+    with open(path, "rb") as f:
+        return f.read(8) == PNG_MAGIC
+
+
+def test_cli_writes_png(tmp_path, capsys):
+    run = write_run(str(tmp_path / "run.h5"))
+    out = tmp_path / "fig.png"
+    assert plot_delta.main([run, str(out), "--times", "100", "300", "--packet-ka", "40"]) == 0
+    assert out.stat().st_size > 1000 and is_png(out)
+    assert "2 panels at 100, 300 ka" in capsys.readouterr().out
+
+
+def test_every_snapshot_by_default_and_nearest_time(tmp_path):
+    run = write_run(str(tmp_path / "run.h5"))
+    assert plot_delta.plot_delta(run, str(tmp_path / "all.png")) == [100.0, 200.0, 300.0]
+    assert plot_delta.plot_delta(run, str(tmp_path / "near.png"), times=[190, 1000]) == [200.0, 300.0]
+
+
+def test_packets_stored_or_recomputed():
+    snap = {"packet": np.array([0, 1, -1]), "deposition_time_ka": np.array([5.0, 45.0, 130.0])}
+    assert plot_delta.packet_of(snap, None).tolist() == [0, 1, -1]
+    assert plot_delta.packet_of(snap, 40.0).tolist() == [0, 1, 3]
+    colours = plot_delta.packet_colours(np.array([0, 1, 2, -1]), plot_delta.PAPER_PALETTE)
+    assert colours == [plot_delta.PAPER_PALETTE[0], plot_delta.PAPER_PALETTE[1],
+                       plot_delta.PAPER_PALETTE[0], plot_delta.PRE_EXISTING_COLOUR]
+    with pytest.raises(ValueError):
+        plot_delta.packet_of(snap, 0.0)
+
+
+def test_brink_hook_mapping_and_callable(tmp_path):
+    run = write_run(str(tmp_path / "run.h5"))
+    seen = []
+
+    def brinks(snap):
+        seen.append(snap["time_ka"])
+        return [snap["x"].max(), (100.0, -20.0)]
+
+    plot_delta.plot_delta(run, str(tmp_path / "b1.png"), brinks=brinks)
+    assert seen == [100.0, 200.0, 300.0]
+    out = tmp_path / "b2.png"
+    plot_delta.plot_delta(run, str(out), times=[100, 200], brinks={100.0: [150.0], 200.0: [260.0, 300.0]},
+                          palette=plot_delta.CYCLIC_PALETTE, scale_m=250.0)
+    assert is_png(out)
+
+
+def test_errors_name_the_file(tmp_path, capsys):
+    missing = str(tmp_path / "missing.h5")
+    assert plot_delta.main([missing, str(tmp_path / "x.png")]) == 1
+    assert "missing.h5" in capsys.readouterr().err
+    other = write_run(str(tmp_path / "other.h5"), fmt="something-else")
+    with pytest.raises(plot_delta.RunFileError, match="not a sedem run file"):
+        plot_delta.read_run(other)
+    empty = write_run(str(tmp_path / "empty.h5"), times=())
+    with pytest.raises(plot_delta.RunFileError, match="no snapshots"):
+        plot_delta.read_run(empty)
+
+
+def test_run_file_from_env(tmp_path):
+    """SEDEM_RUN_H5 (set by ctest to a file the C++ writer made) plots too."""
+    path = os.environ.get("SEDEM_RUN_H5")
+    if not path:
+        pytest.skip("SEDEM_RUN_H5 not set (ctest sets it to a file written by lib/io)")
+    meta, snaps = plot_delta.read_run(path)
+    assert meta["library_version"] and snaps
+    out = tmp_path / "cpp.png"
+    plot_delta.plot_delta(path, str(out), brinks=lambda s: [float(np.median(s["x"]))] if len(s["x"]) else [])
+    assert is_png(out)
