@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 pkgs=(cmake ninja-build g++ gcc libeigen3-dev libgtest-dev libgmock-dev libcmocka-dev
-      pkg-config python3-venv python3-numpy libyaml-cpp-dev libhdf5-dev)
+      pkg-config python3-venv python3-numpy libyaml-cpp-dev libhdf5-dev libcli11-dev)
 missing=()
 for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
