@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -216,3 +217,17 @@ TEST(ExampleScenes, EffectMask) {
 
 }  // namespace
 }  // namespace sedem::scene
+
+// Every scene shipped in examples/scenes parses and validates (also ones added later).
+TEST(ExampleScenes, EveryShippedSceneIsValid) {
+    std::size_t n = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(SEDEM_SCENES_DIR)) {
+        if (entry.path().extension() != ".yaml") continue;
+        ++n;
+        EXPECT_NO_THROW({
+            const sedem::scene::SceneSpec s = sedem::scene::parse_scene_file(entry.path().string());
+            sedem::scene::validate_scene(s);
+        }) << entry.path();
+    }
+    EXPECT_GE(n, 7u);
+}
