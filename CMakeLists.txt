@@ -27,7 +27,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(sedem_core STATIC
   lib/core/simulation.cpp
   lib/core/stepper.cpp
-  lib/deposition/planner.cpp)
+  lib/deposition/planner.cpp
+  lib/deposition/packages.cpp)
 target_include_directories(sedem_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -36,7 +37,7 @@ target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas)
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).
 add_library(sedem SHARED lib/capi/capi.cpp)
-target_link_libraries(sedem PRIVATE sedem_core)
+target_link_libraries(sedem PRIVATE sedem_core sedem_delta sedem_scene)
 target_include_directories(sedem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -301,6 +301,69 @@ SEDEM_API void sedem_diagnostics_init(sedem_diagnostics *diagnostics);
  * and contact history (neighbour lists are rebuilt first if discs or segments changed). */
 SEDEM_API sedem_status sedem_get_diagnostics(const sedem_sim *sim, sedem_diagnostics *diagnostics);
 
+/* ---------------------------------------------------------------------------------------------
+ * Sediment packages placed by the host (any simulator)
+ *
+ * The paper's heuristic (docs/deposition.md): discs drawn from a radius distribution are lowered
+ * one at a time onto the deposit-and-basement surface at the most landward position where they lie
+ * wholly beneath sea level (SEDEM_PLACEMENT_SHORELINE), or at random x in a range where they lie
+ * wholly below sea level minus a wave base (SEDEM_PLACEMENT_WAVE_BASE). Placed discs touch what
+ * they rest on and overlap nothing; they start at rest. Explicit positions: sedem_add_discs.
+ * ------------------------------------------------------------------------------------------- */
+typedef enum sedem_placement {
+    SEDEM_PLACEMENT_SHORELINE = 0,
+    SEDEM_PLACEMENT_WAVE_BASE = 1
+} sedem_placement;
+
+typedef struct sedem_package {
+    size_t struct_size;       /* sizeof(sedem_package); set by sedem_package_init */
+    double area;              /* m^2 of disc area to place (> 0) */
+    int32_t material;         /* material id; default 0 */
+    double radius_min;        /* m; default 6.25 */
+    double radius_max;        /* m; default 15.625 */
+    double radius_mean;       /* m; 0 = uniform in [min, max]; else truncated exponential with this
+                                 mean, which must lie in (min, (min+max)/2); default 7.71 */
+    int placement;            /* sedem_placement; default SEDEM_PLACEMENT_SHORELINE */
+    double sea_level;         /* m; default 0 */
+    int direction;            /* shoreline placement: +1 fills towards +x, -1 towards -x; default +1 */
+    double wave_base;         /* wave-base placement: depth below sea level (m, >= 0); default 20 */
+    double x_range[2];        /* wave-base placement: x-range (m); default whole domain */
+    uint64_t seed;            /* random seed of the radius draws and positions; default 1 */
+} sedem_package;
+
+SEDEM_API void sedem_package_init(sedem_package *package);
+
+/* Place a package. *placed (may be NULL) receives the number of discs added, *area_placed (may be
+ * NULL) their area (m^2): at least package->area unless *complete (may be NULL) is 0, which means
+ * no accommodation was left for the next disc; the discs placed so far are kept (the call
+ * succeeds: "no room" is a result, not an error). The new discs' ids follow the existing ones. */
+SEDEM_API sedem_status sedem_add_package(sedem_sim *sim, const sedem_package *package, size_t *placed,
+                                         double *area_placed, int *complete);
+
+/* ---------------------------------------------------------------------------------------------
+ * Scenes: whole delta experiments from a YAML scene file (docs/scene-format.md)
+ *
+ * A scene simulator is an ordinary simulator (every call above works on it) that also runs the
+ * scene's schedule in geological time: packages, settle pauses, fault slip and tilt, sea level.
+ * ------------------------------------------------------------------------------------------- */
+
+/* Create a simulator from a scene file, or from scene text (name is used in error messages). A bad
+ * scene fails with a message "file:line:column: key.path: what is wrong" in sedem_last_error(NULL). */
+SEDEM_API sedem_status sedem_create_from_scene_file(const char *path, sedem_sim **sim);
+SEDEM_API sedem_status sedem_create_from_scene_text(const char *yaml, const char *name, sedem_sim **sim);
+
+/* Run the scene's schedule up to geological time t_ka (ka; not beyond the scene's duration, not
+ * before the current time). SEDEM_ERR_WRONG_ORDER on a simulator not made from a scene. */
+SEDEM_API sedem_status sedem_scene_run_until(sedem_sim *sim, double t_ka);
+
+/* Geological time now (ka), and sea level now (m). */
+SEDEM_API sedem_status sedem_scene_get_time(const sedem_sim *sim, double *t_ka);
+SEDEM_API sedem_status sedem_scene_get_sea_level(const sedem_sim *sim, double *sea_level_m);
+
+/* Deposition time (ka) of every disc, ascending id order (NaN for discs the host added itself). */
+SEDEM_API sedem_status sedem_scene_get_deposition_times(const sedem_sim *sim, double *out, size_t length,
+                                                        size_t *needed);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,17 +1,32 @@
 // The extern "C" layer: NULL checks, C++ exceptions -> status + last-error message, nothing else.
 // All physics validation lives in the core, which throws before changing anything.
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <new>
 #include <string>
 
+#include <cmath>
+#include <random>
+
 #include "core/error.hpp"
 #include "core/simulation.hpp"
+#include "core/version.hpp"
+#include "delta/delta_run.hpp"
+#include "deposition/packages.hpp"
+#include "scene/scene_yaml.hpp"
 #include "sedem/sedem.h"
 
+// A handle owns either a plain Simulation or a scene's DeltaRun (which owns its Simulation); every
+// simulator call goes through `sim`.
 struct sedem_sim {
-    sedem::Simulation sim;
+    std::unique_ptr<sedem::Simulation> own;
+    std::unique_ptr<sedem::delta::DeltaRun> delta;
+    sedem::Simulation &sim;
     mutable std::string last_error;
-    explicit sedem_sim(const sedem::SimulationOptions &o) : sim(o) {}
+    explicit sedem_sim(const sedem::SimulationOptions &o)
+        : own(std::make_unique<sedem::Simulation>(o)), sim(*own) {}
+    explicit sedem_sim(std::unique_ptr<sedem::delta::DeltaRun> d) : delta(std::move(d)), sim(delta->simulation()) {}
 };
 
 namespace {
@@ -423,6 +438,133 @@ SEDEM_API sedem_status sedem_get_diagnostics(const sedem_sim *sim, sedem_diagnos
         out->max_overlap_ratio = d.max_overlap_ratio;
         out->neighbour_rebuilds = d.rebuilds;
         out->memory_bytes = d.memory_bytes;
+    });
+}
+
+// --- packages -------------------------------------------------------------------------------------
+SEDEM_API void sedem_package_init(sedem_package *p) {
+    if (!p) return;
+    std::memset(p, 0, sizeof *p);
+    p->struct_size = sizeof *p;
+    p->area = 0.0;
+    p->material = 0;
+    p->radius_min = 6.25;
+    p->radius_max = 15.625;
+    p->radius_mean = 7.71;
+    p->placement = SEDEM_PLACEMENT_SHORELINE;
+    p->sea_level = 0.0;
+    p->direction = 1;
+    p->wave_base = 20.0;
+    p->x_range[0] = -INFINITY;
+    p->x_range[1] = INFINITY;
+    p->seed = 1;
+}
+
+SEDEM_API sedem_status sedem_add_package(sedem_sim *sim, const sedem_package *pk, size_t *placed, double *area_placed,
+                                         int *complete) {
+    SEDEM_HANDLE("sedem_add_package");
+    return guard(sim, [&] {
+        require("sedem_add_package", pk);
+        require_struct("sedem_add_package", pk->struct_size, sizeof(sedem_package));
+        if (!(std::isfinite(pk->area) && pk->area > 0))
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_add_package: area (m^2) must be finite and > 0, got ", pk->area);
+        if (!(std::isfinite(pk->radius_min) && pk->radius_min > 0 && std::isfinite(pk->radius_max) &&
+              pk->radius_max >= pk->radius_min))
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_add_package: radii need 0 < radius_min <= radius_max (m)");
+        if (pk->radius_mean != 0.0 &&
+            !(pk->radius_mean > pk->radius_min && pk->radius_mean < 0.5 * (pk->radius_min + pk->radius_max)))
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_add_package: radius_mean must be 0 (uniform) or lie in (radius_min, "
+                        "(radius_min + radius_max)/2), got ", pk->radius_mean);
+        if (pk->placement != SEDEM_PLACEMENT_SHORELINE && pk->placement != SEDEM_PLACEMENT_WAVE_BASE)
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_add_package: unknown placement ", pk->placement);
+        sedem::deposition::PackageRequest req;
+        req.area = pk->area;
+        req.radius = pk->radius_mean == 0.0
+                         ? sedem::deposition::RadiusSampler::uniform(pk->radius_min, pk->radius_max)
+                         : sedem::deposition::RadiusSampler::truncated_exponential(pk->radius_min, pk->radius_max, pk->radius_mean);
+        req.sea_level = pk->sea_level;
+        req.direction = pk->direction;
+        req.wave_base_rule = pk->placement == SEDEM_PLACEMENT_WAVE_BASE;
+        req.wave_base = pk->wave_base;
+        const auto &o = sim->sim.options();
+        req.x0 = std::max(pk->x_range[0], o.domain_min[0]);
+        req.x1 = std::min(pk->x_range[1], o.domain_max[0]);
+        std::mt19937_64 rng(pk->seed);
+        const auto out = sedem::deposition::add_package(sim->sim, req, pk->material, rng);
+        if (placed) *placed = out.ids.size();
+        if (area_placed) *area_placed = out.result.area_placed;
+        if (complete) *complete = out.result.complete ? 1 : 0;
+    });
+}
+
+// --- scenes ---------------------------------------------------------------------------------------
+namespace {
+sedem_status create_from_spec(sedem_sim **sim, const std::function<sedem::scene::SceneSpec()> &parse) {
+    *sim = nullptr;
+    return guard(nullptr, [&] { *sim = new sedem_sim(std::make_unique<sedem::delta::DeltaRun>(parse())); });
+}
+sedem::delta::DeltaRun &scene_of(const sedem_sim *sim, const char *fn) {
+    if (!sim->delta) sedem::fail(SEDEM_ERR_WRONG_ORDER, fn, ": this simulator was not made from a scene (sedem_create_from_scene_file)");
+    return *sim->delta;
+}
+}  // namespace
+
+SEDEM_API sedem_status sedem_create_from_scene_file(const char *path, sedem_sim **sim) {
+    if (!sim || !path) {
+        g_last_error = "sedem_create_from_scene_file: path and sim must not be NULL";
+        if (sim) *sim = nullptr;
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    return create_from_spec(sim, [&] { return sedem::scene::parse_scene_file(path); });
+}
+
+SEDEM_API sedem_status sedem_create_from_scene_text(const char *yaml, const char *name, sedem_sim **sim) {
+    if (!sim || !yaml) {
+        g_last_error = "sedem_create_from_scene_text: yaml and sim must not be NULL";
+        if (sim) *sim = nullptr;
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    return create_from_spec(sim, [&] { return sedem::scene::parse_scene_text(yaml, name ? name : "scene"); });
+}
+
+SEDEM_API sedem_status sedem_scene_run_until(sedem_sim *sim, double t_ka) {
+    SEDEM_HANDLE("sedem_scene_run_until");
+    return guard(sim, [&] {
+        auto &d = scene_of(sim, "sedem_scene_run_until");
+        if (!std::isfinite(t_ka) || t_ka < d.time_ka())
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_scene_run_until: t_ka must be finite and >= the current time ",
+                        d.time_ka(), " ka, got ", t_ka);
+        d.run_until(t_ka);
+    });
+}
+
+SEDEM_API sedem_status sedem_scene_get_time(const sedem_sim *sim, double *t_ka) {
+    SEDEM_HANDLE("sedem_scene_get_time");
+    return guard(sim, [&] {
+        require("sedem_scene_get_time", t_ka);
+        *t_ka = scene_of(sim, "sedem_scene_get_time").time_ka();
+    });
+}
+
+SEDEM_API sedem_status sedem_scene_get_sea_level(const sedem_sim *sim, double *sea_level_m) {
+    SEDEM_HANDLE("sedem_scene_get_sea_level");
+    return guard(sim, [&] {
+        require("sedem_scene_get_sea_level", sea_level_m);
+        *sea_level_m = scene_of(sim, "sedem_scene_get_sea_level").sea_level_m();
+    });
+}
+
+SEDEM_API sedem_status sedem_scene_get_deposition_times(const sedem_sim *sim, double *out, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_scene_get_deposition_times");
+    return guard(sim, [&] {
+        const auto &d = scene_of(sim, "sedem_scene_get_deposition_times");
+        const auto &order = sim->sim.id_order();
+        require_buffer("sedem_scene_get_deposition_times", out, length, order.size(), needed);
+        const auto &rec = d.records();
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const std::uint64_t id = sim->sim.particles().id[order[k]];
+            out[k] = id < rec.size() ? rec[id].deposition_time_ka : NAN;
+        }
     });
 }
 

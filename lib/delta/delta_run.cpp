@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "deposition/packages.hpp"
 #include <ctime>
 
 namespace sedem::delta {
@@ -141,24 +142,7 @@ void DeltaRun::advance_motion(double from_ka, double to_ka) {
 void DeltaRun::place_package(int k) {
     const double t = k * spec_.supply.package_interval_ka;
     const double sl = sea_level_at(t);
-    const ParticleStore &p = sim_->particles();
-    deposition::Obstacles obs;
-    double r_max = radius_.max();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        obs.x.push_back(p.x[i]);
-        obs.z.push_back(p.y[i]);
-        obs.r.push_back(p.radius[i]);
-        r_max = std::max(r_max, p.radius[i]);
-    }
-    const Segments &sg = sim_->segments();
-    for (std::size_t s = 0; s < sg.size(); ++s) {
-        obs.segments.insert(obs.segments.end(), {sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s]});
-    }
-    const double x0 = spec_.domain_min[0], x1 = spec_.domain_max[0];
-    deposition::SurfacePlanner planner(obs, x0, x1, r_max);
     const int dir = spec_.supply.direction >= 0 ? 1 : -1;
-    const double shore = planner.shoreline(sl, dir);
-
     deposition::PackageRequest req;
     const double supplied = spec_.supply.area_per_ka * spec_.supply.package_interval_ka;
     req.area = supplied + debt_;
@@ -169,18 +153,10 @@ void DeltaRun::place_package(int k) {
     req.wave_base = spec_.supply.wave_base;
     req.x0 = spec_.supply.x_range[0];
     req.x1 = spec_.supply.x_range[1];
-    const deposition::PackageResult res = deposition::fill_package(planner, req, rng_);
-
-    std::vector<double> xy, r;
-    std::vector<std::int32_t> mats;
-    for (const auto &pl : res.placed) {
-        xy.push_back(pl.x);
-        xy.push_back(pl.z);
-        r.push_back(pl.r);
-        mats.push_back(material_);
-    }
-    std::vector<std::uint64_t> ids(res.placed.size());
-    if (!res.placed.empty()) sim_->add_discs(res.placed.size(), xy.data(), r.data(), mats.data(), nullptr, ids.data());
+    const deposition::PackageOutcome out = deposition::add_package(*sim_, req, material_, rng_);
+    const deposition::PackageResult &res = out.result;
+    const double shore = out.shoreline_x;
+    const std::vector<std::uint64_t> &ids = out.ids;
     for (std::size_t q = 0; q < ids.size(); ++q) {
         if (records_.size() <= ids[q]) records_.resize(ids[q] + 1, DiscRecord{NAN, -1, -1, NAN, NAN});
         records_[ids[q]] = {t, k, static_cast<std::int32_t>(std::floor(t / spec_.time.packet_ka + kEps)),

@@ -11,5 +11,6 @@ int main(void) {
     failed += capi_run_time();
     failed += capi_run_diagnostics();
     failed += capi_run_contact_state();
+    failed += capi_run_scene();
     return failed == 0 ? 0 : 1;
 }
