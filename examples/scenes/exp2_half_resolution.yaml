@@ -40,8 +40,13 @@ bodies:
   - name: hanging_wall
     friction: 0.5                      # frictional base (Exp 3 has 0)
     polylines:
-      # a landward wall at the hinge holds the topsets once sea level passes +40 m (~100 ka)
-      - [[-2000, 600], [-2000, 40], [-200, 0], [0, -80], [6000, -80], [6000, 600]]
+      - [[-2000, 40], [-200, 0], [0, -80], [6000, -80], [6000, 600]]
+  # A fixed landward wall above the hinge holds the topsets once sea level passes +40 m (~100 ka);
+  # it is its own body so that it stays vertical while the hanging wall tilts.
+  - name: landward_wall
+    friction: 0.5
+    polylines:
+      - [[-2000, 600], [-2000, 40]]
 
 tilt:                          # section 4.2: "approximately 17 degrees" over 500 ka (c. 3.4 per 100 ka)
   body: hanging_wall
