@@ -1,14 +1,21 @@
-// The `sedem` command: run a delta scene and write its HDF5 output.
+// The `sedem` command: run a delta scene and write its HDF5 output, or calibrate a scene's
+// material.
 //
 //   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N]   (no scene: the built-in demo)
+//   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rotation|--no-rotation]
+//                          [--seed S] [--threads T] [--per-pour N] [--damping-ratio Z]
+//                          [--viscous-damping NU] [--dump FILE.csv] [--quiet]
 //
-// A progress line shows geological time, percent, discs, steps per second and the time left;
+// run: a progress line shows geological time, percent, discs, steps per second and the time left;
 // --quiet prints a log line per output time instead. Ctrl-C stops after the current package and
 // writes what the run has.
+// calibrate repose: pours a half-heap of the scene's supply material and radius distribution
+// against a wall (lib/delta/repose.hpp, docs/calibration.md) and prints its angle of repose.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +24,7 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "delta/delta_run.hpp"
+#include "delta/repose.hpp"
 #include "scene/scene_yaml.hpp"
 
 namespace {
@@ -29,6 +37,81 @@ std::string hms(double seconds) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
     return buf;
+}
+
+struct ReposeArgs {
+    std::string scene_path;
+    std::size_t discs = 1600, per_pour = 10;
+    double mu = -1.0, damping_ratio = -1.0, viscous = -1.0;
+    bool rotation = false;
+    CLI::Option *rotation_opt = nullptr, *seed_opt = nullptr;
+    std::uint64_t seed = 1;
+    int threads = -1;
+    std::string dump;
+    bool quiet = false;
+};
+
+int calibrate_repose(const ReposeArgs &a) {
+    const sedem::scene::SceneSpec spec =
+        a.scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(a.scene_path);
+    sedem::delta::ReposeOptions o = sedem::delta::repose_options_from_scene(spec);
+    if (a.mu >= 0) o.material.friction = a.mu;
+    if (a.damping_ratio >= 0) o.material.normal_damping_ratio = a.damping_ratio;
+    if (a.viscous >= 0) o.viscous_damping = a.viscous;
+    if (a.rotation_opt->count() > 0) o.rotation = a.rotation;
+    if (a.seed_opt->count() > 0) o.seed = a.seed;
+    if (a.threads >= 0) o.threads = a.threads;
+    o.discs = a.discs;
+    o.discs_per_pour = a.per_pour;
+    std::fprintf(stderr,
+                 "sedem %s calibrate repose: %s, material '%s' (mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), "
+                 "%s discs, radii %g-%g m (mean %g m), viscous damping %g kg/s/m, normal damping ratio %g, %zu discs, %zu per pour, seed %llu\n",
+                 sedem::version_string().c_str(), a.scene_path.empty() ? "built-in demo" : a.scene_path.c_str(),
+                 spec.supply.material.c_str(), o.material.friction, o.material.normal_stiffness,
+                 o.material.shear_stiffness, o.material.density, o.rotation ? "rotating" : "non-rotating",
+                 o.radius.min(), o.radius.max(), o.radius.mean(), o.viscous_damping, o.material.normal_damping_ratio, o.discs, o.discs_per_pour,
+                 static_cast<unsigned long long>(o.seed));
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t next_log = 0;
+    o.progress = [&](const sedem::delta::ReposeProgress &p) {
+        if (a.quiet) return;
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!p.settling && p.discs_poured < next_log && p.discs_poured < p.discs_total) return;
+        next_log = p.discs_poured + std::max<std::size_t>(1, p.discs_total / 10);
+        if (p.settling)
+            std::fprintf(stderr, "  settling: t %.1f s, %llu steps, KE/(M g d) %.2e, elapsed %s\n", p.model_time_s,
+                         static_cast<unsigned long long>(p.steps), p.kinetic_ratio, hms(el).c_str());
+        else
+            std::fprintf(stderr, "  poured %zu/%zu: t %.1f s, %llu steps, fastest disc %.2f m/s, elapsed %s\n",
+                         p.discs_poured, p.discs_total, p.model_time_s, static_cast<unsigned long long>(p.steps),
+                         p.max_speed, hms(el).c_str());
+    };
+    const sedem::delta::ReposeResult r = sedem::delta::measure_repose(o);
+    std::printf("angle of repose   %.1f deg  (least squares on the surface over x = %.0f-%.0f m, %.0f-%.0f%% of the runout)\n",
+                r.angle_deg, r.fit_x0, r.fit_x1, 100 * o.fit_from, 100 * o.fit_to);
+    std::printf("bulk angle        %.1f deg  (atan height/runout)\n", r.bulk_angle_deg);
+    std::printf("fit residual      %.2f m RMS (%.2f mean radii), %zu samples\n", r.fit_residual_m,
+                r.fit_residual_m / r.mean_radius_m, r.fit_samples);
+    std::printf("heap              %zu discs (%llu lost), runout %.0f m, height %.0f m\n", r.discs,
+                static_cast<unsigned long long>(r.lost), r.runout_m, r.height_m);
+    std::printf("settled           %s: KE/(M g d_mean) %.2e (criterion %.0e), max overlap %.2f%% of the radius\n",
+                r.settled ? "yes" : "NO", r.kinetic_ratio, o.settle_ke_ratio, 100 * r.max_overlap_ratio);
+    std::printf("pour              %zu batches, %zu still moving after the batch time limit\n", r.batches, r.batches_capped);
+    std::printf("model time        %.1f s, %llu steps of %.4g s, wall time %s (%.1f s)\n", r.model_time_s,
+                static_cast<unsigned long long>(r.steps), r.time_step_s, hms(r.wall_time_s).c_str(), r.wall_time_s);
+    if (!a.dump.empty()) {
+        std::FILE *f = std::fopen(a.dump.c_str(), "w");
+        if (!f) {
+            std::fprintf(stderr, "sedem: cannot write %s\n", a.dump.c_str());
+            return 2;
+        }
+        std::fprintf(f, "# sedem calibrate repose: final heap, x z r (m); fit z = %.9g + %.9g x over x in [%.6g, %.6g]\n",
+                     r.intercept, r.slope, r.fit_x0, r.fit_x1);
+        std::fprintf(f, "x,z,r\n");
+        for (std::size_t i = 0; i < r.x.size(); ++i) std::fprintf(f, "%.6f,%.6f,%.6f\n", r.x[i], r.z[i], r.r[i]);
+        std::fclose(f);
+    }
+    return r.settled && std::isfinite(r.angle_deg) ? 0 : 1;
 }
 }  // namespace
 
@@ -43,7 +126,36 @@ int main(int argc, char **argv) {
     run_cmd->add_option("--out", out_dir, "Output directory (run.h5, run.xdmf)")->capture_default_str();
     run_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
     run_cmd->add_option("--threads", threads, "OpenMP threads (overrides the scene)");
+
+    auto *cal_cmd = app.add_subcommand("calibrate", "Calibrate a scene's material");
+    cal_cmd->require_subcommand(1);
+    auto *repose_cmd = cal_cmd->add_subcommand(
+        "repose", "Pour a heap of the scene's supply material and radii against a wall and report its angle of repose");
+    ReposeArgs ra;
+    repose_cmd->add_option("scene", ra.scene_path, "Scene file (default: the built-in demo)");
+    repose_cmd->add_option("--discs", ra.discs, "Discs in the heap")->capture_default_str()->check(CLI::PositiveNumber);
+    repose_cmd->add_option("--mu", ra.mu, "Interparticle friction (overrides the scene's material)")->check(CLI::NonNegativeNumber);
+    ra.rotation_opt = repose_cmd->add_flag("--rotation,!--no-rotation", ra.rotation, "Rotating discs or not (default: the scene's effects)");
+    ra.seed_opt = repose_cmd->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
+    repose_cmd->add_option("--threads", ra.threads, "OpenMP threads (overrides the scene)");
+    repose_cmd->add_option("--per-pour", ra.per_pour, "Discs per pour")->capture_default_str()->check(CLI::PositiveNumber);
+    repose_cmd->add_option("--damping-ratio", ra.damping_ratio,
+                           "Normal dashpot damping ratio (default: the scene's, if its effects include normal_dashpot, else none)")
+        ->check(CLI::Range(0.0, 0.999));
+    repose_cmd->add_option("--viscous-damping", ra.viscous, "Viscous damping, kg/s per metre (default: the scene's)")
+        ->check(CLI::NonNegativeNumber);
+    repose_cmd->add_option("--dump", ra.dump, "Write the final heap (x,z,r) to this CSV file");
+    repose_cmd->add_flag("--quiet", ra.quiet, "No progress lines");
     CLI11_PARSE(app, argc, argv);
+
+    if (*cal_cmd) {
+        try {
+            return calibrate_repose(ra);
+        } catch (const sedem::Error &e) {
+            std::fprintf(stderr, "sedem: %s\n", e.what());
+            return 2;
+        }
+    }
 
     try {
         sedem::scene::SceneSpec spec =
