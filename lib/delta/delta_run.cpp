@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "deposition/packages.hpp"
+#include "scene/scene_check.hpp"
 #include <ctime>
 
 namespace sedem::delta {
@@ -16,21 +17,9 @@ namespace sedem::delta {
 namespace {
 constexpr double kEps = 1e-9;  // ka: times closer than this are the same event
 
-std::uint32_t effect_bits(const std::vector<std::string> &names) {
-    static const std::map<std::string, std::uint32_t> bits = {
-        {"rotation", effect::rotation},           {"normal_dashpot", effect::normal_dashpot},
-        {"viscous_damping", effect::viscous_damping}, {"body_motion", effect::body_motion},
-        {"energy_tracking", effect::energy_tracking}};
-    std::uint32_t e = 0;
-    for (const auto &n : names) {
-        auto it = bits.find(n);
-        if (it == bits.end()) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: unknown effect '", n, "'");
-        e |= it->second;
-    }
-    return e;
-}
+}  // namespace
 
-deposition::RadiusSampler make_sampler(const scene::RadiusSpec &r) {
+deposition::RadiusSampler radius_sampler(const scene::RadiusSpec &r) {
     if (!(r.min > 0) || !(r.max >= r.min)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius needs 0 < min <= max");
     if (r.distribution == "uniform") return deposition::RadiusSampler::uniform(r.min, r.max);
     if (r.distribution == "truncated_exponential") {
@@ -45,15 +34,14 @@ deposition::RadiusSampler make_sampler(const scene::RadiusSpec &r) {
     }
     fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: unknown radius distribution '", r.distribution, "'");
 }
-}  // namespace
 
-DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(make_sampler(spec.supply.radius)), rng_(spec.seed) {
+DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_sampler(spec.supply.radius)), rng_(spec.seed) {
     const auto &sp = spec_;
     if (!(sp.time.model_seconds_per_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: time.model_seconds_per_ka must be > 0");
     if (!(sp.supply.package_interval_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.package_interval_ka must be > 0");
     if (!(sp.time.packet_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: time.packet_ka must be > 0");
     SimulationOptions o;
-    o.effects = effect_bits(sp.effects);
+    o.effects = scene::effect_mask(sp);
     if (sp.fault.enabled || sp.tilt.enabled) o.effects |= effect::body_motion;
     o.threads = sp.threads;
     for (int d = 0; d < 2; ++d) {

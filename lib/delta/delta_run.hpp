@@ -98,6 +98,9 @@ private:
     std::vector<double> outputs_done_;
 };
 
+// The radius distribution a scene's supply names (validated).
+deposition::RadiusSampler radius_sampler(const scene::RadiusSpec &r);
+
 // Convenience: run a whole scene, writing <out_dir>/run.h5 (+ .xdmf); progress(t_ka) is called
 // after every package. Returns the run.
 std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,

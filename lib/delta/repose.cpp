@@ -1,5 +1,6 @@
 // Angle-of-repose calibration (see repose.hpp for the procedure).
 #include "delta/repose.hpp"
+#include "delta/delta_run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,23 +15,6 @@ namespace sedem::delta {
 
 namespace {
 bool finite(double v) { return std::isfinite(v); }
-
-deposition::RadiusSampler sampler_from(const scene::RadiusSpec &r) {
-    if (!(r.min > 0) || !(r.max >= r.min))
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius needs 0 < min <= max");
-    if (r.distribution == "uniform") return deposition::RadiusSampler::uniform(r.min, r.max);
-    if (r.distribution == "truncated_exponential") {
-        if (!(r.mean > r.min && r.mean < 0.5 * (r.min + r.max)))
-            fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius.mean_m must lie between min_m and (min_m + max_m)/2, got ", r.mean);
-        return deposition::RadiusSampler::truncated_exponential(r.min, r.max, r.mean);
-    }
-    if (r.distribution == "discrete") {
-        if (r.radii.empty() || r.radii.size() != r.weights.size())
-            fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: supply.radius discrete needs radii_m and weights of equal length");
-        return deposition::RadiusSampler::discrete(r.radii, r.weights);
-    }
-    fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: unknown radius distribution '", r.distribution, "'");
-}
 
 double max_speed(const ParticleStore &p) {
     double v2 = 0.0;
@@ -51,7 +35,7 @@ ReposeOptions repose_options_from_scene(const scene::SceneSpec &spec) {
     o.material.friction = m->friction;
     const bool dashpot = std::find(spec.effects.begin(), spec.effects.end(), "normal_dashpot") != spec.effects.end();
     o.material.normal_damping_ratio = dashpot ? m->normal_damping_ratio : 0.0;
-    o.radius = sampler_from(spec.supply.radius);
+    o.radius = radius_sampler(spec.supply.radius);
     o.rotation = std::find(spec.effects.begin(), spec.effects.end(), "rotation") != spec.effects.end();
     const bool viscous = std::find(spec.effects.begin(), spec.effects.end(), "viscous_damping") != spec.effects.end();
     o.viscous_damping = viscous ? spec.viscous_damping : 0.0;
