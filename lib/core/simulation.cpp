@@ -418,26 +418,23 @@ void Simulation::rebuild() {
             std::vector<std::uint32_t> fill(seg_start.begin(), seg_start.end() - 1);
             for (auto &b : binned) seg_list[fill[b.first]++] = b.second;
         }
+        // Disc i is a candidate for segment s when its centre is within r + skin of it.
+        auto in_range = [&](std::size_t i, std::uint32_t s) {
+            double cx, cy, u;
+            closest_on_segment(segments_.ax[s], segments_.ay[s], segments_.bx[s], segments_.by[s], x[i], y[i], cx, cy, u);
+            const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
+            return dx * dx + dy * dy < R * R;
+        };
         auto wscan = [&](std::size_t i, auto &&emit) {
             const std::size_t c = cell_y(y[i]) * nx + cell_x(x[i]);
-            for (std::uint32_t e = seg_start[c]; e < seg_start[c + 1]; ++e) {
-                const std::uint32_t s = seg_list[e];
-                double cx, cy, u;
-                closest_on_segment(segments_.ax[s], segments_.ay[s], segments_.bx[s], segments_.by[s], x[i], y[i], cx, cy, u);
-                const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
-                if (dx * dx + dy * dy < R * R) emit(s);
-            }
+            for (std::uint32_t e = seg_start[c]; e < seg_start[c + 1]; ++e)
+                if (in_range(i, seg_list[e])) emit(seg_list[e]);
             // A live contact stays a candidate however far the disc moved in one step: its side
             // memory is what stops a fast disc tunnelling through. (Every segment within range
             // is already in this cell's list, so these are never emitted twice.)
             auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallHistory{p_.id[i], 0, 0.0, 0});
-            for (; it != old_walls.end() && it->id == p_.id[i]; ++it) {
-                const std::uint32_t s = it->seg;
-                double cx, cy, u;
-                closest_on_segment(segments_.ax[s], segments_.ay[s], segments_.bx[s], segments_.by[s], x[i], y[i], cx, cy, u);
-                const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
-                if (!(dx * dx + dy * dy < R * R)) emit(s);
-            }
+            for (; it != old_walls.end() && it->id == p_.id[i]; ++it)
+                if (!in_range(i, it->seg)) emit(it->seg);
         };
         for (std::size_t i = 0; i < n; ++i) {
             std::uint32_t c = 0;
