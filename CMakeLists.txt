@@ -39,7 +39,8 @@ target_include_directories(sedem_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sedem_core PUBLIC OpenMP::OpenMP_CXX)
-target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas)
+# No code reads errno after a math call: without it sqrt is one instruction, not a call check.
+target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno)
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).
 add_library(sedem SHARED lib/capi/capi.cpp)

@@ -87,6 +87,7 @@ static void usage(FILE *f) {
     fprintf(f,
             "usage: bench_scene_a --dump PATH [--steps N] [--warmup N] [--threads T]\n"
             "                     [--wall-left X] [--wall-right X] [--at-rest] [--rotation]\n"
+            "                     [--write-state PATH]\n"
             "  --dump PATH    LAMMPS write_dump custom file with columns x y radius [id mass vx vy]\n"
             "  --steps N      timed steps (default 10000)\n"
             "  --warmup N     untimed steps before timing (default 500, as in.bench2d)\n"
@@ -96,6 +97,9 @@ static void usage(FILE *f) {
             "                 (default -40 and 8040)\n"
             "  --at-rest      ignore vx vy columns of the dump (start from rest)\n"
             "  --rotation     discs rotate (SEDEM_EFFECT_ROTATION), as LAMMPS's nve/sphere does\n"
+            "  --write-state PATH\n"
+            "                 after the timed steps, write the state as a LAMMPS dump that --dump reads\n"
+            "                 (ascending id, %%.17g): compares builds, or skips a later warm-up\n"
             "callgrind client requests: %s\n", SCENE_A_CALLGRIND ? "yes" : "no");
 }
 
@@ -231,11 +235,40 @@ static int read_dump(const char *path, dump_t *d) {
     return 1;
 }
 
+/* The state after the timed steps as a LAMMPS text dump (ascending id, %.17g), which --dump reads
+ * back: compares the trajectories of two builds, and a settled state saves the next run its
+ * warm-up (the contact history is not in it, so the pile re-mobilises friction for a few steps). */
+static int write_state(sedem_sim *sim, const char *path) {
+    size_t n = 0, needed = 0;
+    if (sedem_get_disc_count(sim, &n) != SEDEM_OK) return 0;
+    const size_t m = n ? n : 1;
+    uint64_t *ids = malloc(m * sizeof *ids);
+    double *xy = malloc(2 * m * sizeof *xy), *v = malloc(2 * m * sizeof *v);
+    double *r = malloc(m * sizeof *r), *mass = malloc(m * sizeof *mass);
+    FILE *f = fopen(path, "w");
+    int ok = ids && xy && v && r && mass && f && sedem_get_ids(sim, ids, n, &needed) == SEDEM_OK &&
+             sedem_get_field(sim, SEDEM_FIELD_POSITION, xy, 2 * n, &needed) == SEDEM_OK &&
+             sedem_get_field(sim, SEDEM_FIELD_VELOCITY, v, 2 * n, &needed) == SEDEM_OK &&
+             sedem_get_field(sim, SEDEM_FIELD_RADIUS, r, n, &needed) == SEDEM_OK &&
+             sedem_get_field(sim, SEDEM_FIELD_MASS, mass, n, &needed) == SEDEM_OK;
+    if (ok)
+        ok = fprintf(f, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS ff ff pp\n"
+                        "-1000 9000\n-1000 5000\n-0.5 0.5\nITEM: ATOMS id x y vx vy radius mass\n", n) > 0;
+    for (size_t k = 0; ok && k < n; ++k)
+        ok = fprintf(f, "%llu %.17g %.17g %.17g %.17g %.17g %.17g\n", (unsigned long long)ids[k] + 1, xy[2 * k],
+                     xy[2 * k + 1], v[2 * k], v[2 * k + 1], r[k], mass[k]) > 0;
+    if (f && fclose(f) != 0) ok = 0;
+    if (!ok) fprintf(stderr, "scene_a: could not write the state to %s: %s\n", path, sedem_last_error(sim));
+    free(ids); free(xy); free(v); free(r); free(mass);
+    return ok;
+}
+
 int main(int argc, char **argv) {
     const char *dump_path = NULL;
     uint64_t steps = 10000, warmup = 500, threads64 = 1;
     double wall_l = WALL_XL, wall_r = WALL_XR;
     int use_v = 1, rotation = 0;
+    const char *state_path = NULL;
     for (int a = 1; a < argc; ++a) {
         const char *o = argv[a];
         const char *v = a + 1 < argc ? argv[a + 1] : NULL;
@@ -244,6 +277,7 @@ int main(int argc, char **argv) {
         if (!strcmp(o, "--rotation")) { rotation = 1; continue; }
         if (!v) { fprintf(stderr, "scene_a: %s needs a value\n", o); usage(stderr); return 2; }
         if (!strcmp(o, "--dump")) dump_path = v;
+        else if (!strcmp(o, "--write-state")) state_path = v;
         else if (!strcmp(o, "--steps")) { if (!parse_u64(v, &steps)) goto bad; }
         else if (!strcmp(o, "--warmup")) { if (!parse_u64(v, &warmup)) goto bad; }
         else if (!strcmp(o, "--threads")) { if (!parse_u64(v, &threads64) || threads64 > 1024) goto bad; }
@@ -283,7 +317,7 @@ int main(int argc, char **argv) {
                 DENSITY, mass_err);
         return 1;
     }
-    if (xmin < wall_l || xmax > wall_r || ymin < -0.5 * rmax) {
+    if (xmin < wall_l - 0.5 * rmax || xmax > wall_r + 0.5 * rmax || ymin < -0.5 * rmax) { /* a settled state presses on them */
         fprintf(stderr, "scene_a: packing [%g, %g] x [%g, %g] overlaps the side walls/floor\n", xmin, xmax, ymin, ymax);
         return 1;
     }
@@ -371,6 +405,7 @@ int main(int argc, char **argv) {
            (unsigned long long)(dg.neighbour_rebuilds - rebuilds0), (unsigned long long)dg.neighbour_rebuilds,
            dg.max_overlap_ratio, dg.kinetic_energy, (unsigned long long)lost, dt, wall_l, wall_r);
     if (count != d.n) fprintf(stderr, "scene_a: warning: %zu of %zu discs left\n", count, d.n);
+    if (state_path && !write_state(sim, state_path)) return 1;
 
     sedem_destroy(sim);
     free(mats);

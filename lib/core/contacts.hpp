@@ -1,7 +1,7 @@
 // Neighbour pairs (a half Verlet list: each pair once, i < j as rows) with their per-contact
-// history, and disc-segment candidates. Forces are written per pair and gathered per disc through
-// an incidence list, so the parallel loops never write the same memory and the sum order does not
-// depend on the thread count.
+// history, and disc-segment candidates. Each pair's force is computed once and applied to both
+// discs (Newton's third law); the block layout below keeps the parallel pass free of races and its
+// sums in an order that does not depend on the thread count.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -9,21 +9,30 @@
 namespace sedem {
 
 struct PairList {
+    // Rows (discs) are swept in fixed blocks of block_rows; see stepper.cpp for why a row can be
+    // finished in place and what makes a row "late".
+    static constexpr std::uint32_t block_rows = 2048;
+
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i then j
+    std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
     std::vector<double> xs;           // tangential spring history (m); 0 when apart
-    std::vector<double> fx, fy;       // force on i from j in the last evaluation (N/m)
-    std::vector<double> ti, tj;       // torques on i and j (N m/m), rotation effect only
-    std::vector<double> dissipated;   // work dissipated this step (J/m), energy effect only
-    // Incidence: for row p, entries [start[p], start[p+1]) of pair indices; the high bit marks
-    // that p is the pair's j (force enters with a minus sign).
-    std::vector<std::uint32_t> start, entry;
-    static constexpr std::uint32_t j_side = 1u << 31;
+    // Pairs whose j lies in a later block keep their force with the pair: force on i (N/m) and,
+    // with rotation, the torque on j (N m/m). Unused for the other pairs.
+    std::vector<double> fx, fy, tj;
+    // Per row: sum of the reactions of earlier rows of its block during a pass (zero between
+    // passes); for late rows, the force without the cross-block pairs until they are added.
+    std::vector<double> acc_x, acc_y, acc_t;
+    // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
+    // cross-block pairs late_pair[late_start[m] .. late_start[m+1]).
+    std::vector<std::uint8_t> late;   // per row, 1 = late
+    std::vector<std::uint32_t> late_rows, late_start, late_pair;
 
     std::size_t size() const { return i.size(); }
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(xs); add(fx); add(fy); add(ti); add(tj); add(dissipated); add(start); add(entry);
+        add(i); add(j); add(start); add(xs); add(fx); add(fy); add(tj); add(acc_x); add(acc_y); add(acc_t);
+        add(late); add(late_rows); add(late_start); add(late_pair);
         return b;
     }
 };

@@ -336,12 +336,24 @@ void Simulation::rebuild() {
     };
     const std::size_t ncell = nx * ny;
 
-    // 4. Cache order: counting sort of rows by cell (row-major), stable.
+    // 4. Cache order: counting sort of rows by cell, stable. Cells run along the short side of the
+    //    discs' extent first, so a run of rows (a block of the force pass) is a slab across the
+    //    deposit and few pairs cross from one block into the next.
+    bool along_x = true;  // major index: x (cells of one column are consecutive)
+    if (n > 0) {
+        double lo_x = p_.x[0], hi_x = p_.x[0], lo_y = p_.y[0], hi_y = p_.y[0];
+        for (std::size_t i = 1; i < n; ++i) {
+            lo_x = std::min(lo_x, p_.x[i]); hi_x = std::max(hi_x, p_.x[i]);
+            lo_y = std::min(lo_y, p_.y[i]); hi_y = std::max(hi_y, p_.y[i]);
+        }
+        along_x = hi_x - lo_x >= hi_y - lo_y;
+    }
+    auto cell_key = [&](std::size_t gx, std::size_t gy) { return along_x ? gx * ny + gy : gy * nx + gx; };
     std::vector<std::uint32_t> cell_start(ncell + 1, 0);
     {
         std::vector<std::uint32_t> cell(n);
         for (std::size_t i = 0; i < n; ++i) {
-            cell[i] = static_cast<std::uint32_t>(cell_y(p_.y[i]) * nx + cell_x(p_.x[i]));
+            cell[i] = static_cast<std::uint32_t>(cell_key(cell_x(p_.x[i]), cell_y(p_.y[i])));
             ++cell_start[cell[i] + 1];
         }
         for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
@@ -359,7 +371,7 @@ void Simulation::rebuild() {
         const std::size_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, ny - 1);
         for (std::size_t gy = y0; gy <= y1; ++gy)
             for (std::size_t gx = x0; gx <= x1; ++gx) {
-                const std::size_t c = gy * nx + gx;
+                const std::size_t c = cell_key(gx, gy);
                 for (std::uint32_t j = cell_start[c]; j < cell_start[c + 1]; ++j) {
                     if (j <= i) continue;
                     const double dx = x[j] - x[i], dy = y[j] - y[i], R = r[i] + r[j] + skin_;
@@ -377,14 +389,11 @@ void Simulation::rebuild() {
     }
     for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
     const std::size_t npairs = count[n];
-    const bool rot = opt_.effects & effect::rotation, energy = opt_.effects & effect::energy_tracking;
+    const bool rot = opt_.effects & effect::rotation;
     pairs_.i.resize(npairs);
     pairs_.j.resize(npairs);
+    pairs_.start.assign(count.begin(), count.end());
     pairs_.xs.assign(npairs, 0.0);
-    pairs_.fx.assign(npairs, 0.0);
-    pairs_.fy.assign(npairs, 0.0);
-    if (rot) { pairs_.ti.assign(npairs, 0.0); pairs_.tj.assign(npairs, 0.0); }
-    if (energy) pairs_.dissipated.assign(npairs, 0.0);
 #pragma omp parallel for num_threads(team(sn)) schedule(dynamic, 256)
     for (std::int64_t ii = 0; ii < sn; ++ii) {
         std::uint32_t w = count[ii];
@@ -394,17 +403,34 @@ void Simulation::rebuild() {
             ++w;
         });
     }
-    // Incidence lists for the per-disc gather.
-    pairs_.start.assign(n + 1, 0);
-    for (std::size_t k = 0; k < npairs; ++k) { ++pairs_.start[pairs_.i[k] + 1]; ++pairs_.start[pairs_.j[k] + 1]; }
-    for (std::size_t i = 0; i < n; ++i) pairs_.start[i + 1] += pairs_.start[i];
-    pairs_.entry.resize(2 * npairs);
+    // Block layout of the force pass (stepper.cpp): per-pair storage for pairs into a later block,
+    // per-row accumulators, and the late rows with their cross-block pairs in pair order.
+    pairs_.fx.assign(npairs, 0.0);
+    pairs_.fy.assign(npairs, 0.0);
+    pairs_.tj.assign(rot ? npairs : 0, 0.0);
+    pairs_.acc_x.assign(n, 0.0);
+    pairs_.acc_y.assign(n, 0.0);
+    pairs_.acc_t.assign(rot ? n : 0, 0.0);
+    pairs_.late.assign(n, 0);
+    pairs_.late_rows.clear();
+    pairs_.late_start.assign(1, 0);
+    pairs_.late_pair.clear();
     {
-        std::vector<std::uint32_t> fill(pairs_.start.begin(), pairs_.start.end() - 1);
-        for (std::size_t k = 0; k < npairs; ++k) {
-            pairs_.entry[fill[pairs_.i[k]]++] = static_cast<std::uint32_t>(k);
-            pairs_.entry[fill[pairs_.j[k]]++] = static_cast<std::uint32_t>(k) | PairList::j_side;
-        }
+        constexpr std::uint32_t B = PairList::block_rows;
+        std::vector<std::uint32_t> incoming(n + 1, 0);
+        for (std::size_t k = 0; k < npairs; ++k)
+            if (pairs_.j[k] / B != pairs_.i[k] / B) ++incoming[pairs_.j[k] + 1];
+        std::vector<std::uint32_t> slot(n, 0);
+        for (std::size_t r = 0; r < n; ++r)
+            if (incoming[r + 1] > 0) {
+                pairs_.late[r] = 1;
+                slot[r] = pairs_.late_start.back();
+                pairs_.late_rows.push_back(static_cast<std::uint32_t>(r));
+                pairs_.late_start.push_back(pairs_.late_start.back() + incoming[r + 1]);
+            }
+        pairs_.late_pair.resize(pairs_.late_start.back());
+        for (std::size_t k = 0; k < npairs; ++k)
+            if (pairs_.j[k] / B != pairs_.i[k] / B) pairs_.late_pair[slot[pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
     }
 
     // 6. Disc-segment candidates: segments binned into the cells their box (grown by r_max + skin)

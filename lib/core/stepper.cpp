@@ -1,16 +1,28 @@
 // The stepping loop: velocity Verlet, compiled once per effect combination.
 //
-//   kick-drift (per disc)  v += dt/2 F/m ; x += dt v      [+ rotation]
-//   bodies advance         segments placed at t + dt        [body motion]
-//   neighbour rebuild      when displacement since the last build may close the skin
-//   pair forces (per pair) normal spring [+ dashpot], Coulomb-capped tangential spring
-//   disc forces (per disc) gather pair forces, disc-segment contacts, gravity [+ viscous], kick
+// One pass over the discs per step. For each disc row i, in order:
+//   pair forces   of i's half-list pairs (j > i): normal spring [+ dashpot], Coulomb-capped
+//                 tangential spring; the force on i is summed in registers and the reaction on j
+//                 is scattered (Newton's third law, each pair computed once)
+//   disc forces   disc-segment contacts, gravity [+ viscous damping]
+//   finish        end-of-step kick v += dt/2 F/m, then the next step's kick and drift
+//                 v += dt/2 F/m, x += dt v  [+ rotation]
+// The loop between passes moves the bodies and rebuilds the neighbour list when the displacement
+// since the last build may close the skin.
+//
+// Why finishing row i in place is safe: after row i, nothing in its block reads row i again (rows
+// only read partners j > i), and a row that a pair from an earlier block acts on is "late": its
+// forces are completed, and it is finished, after every block is done. Blocks are fixed runs of
+// PairList::block_rows rows, independent of the thread count, and each block is swept in row
+// order, so every disc's force is summed in the same order for any number of threads and the
+// result is bitwise identical. Within a block reactions go straight into the partner's
+// accumulator; a pair into a later block stores its force with the pair instead.
 //
 // Velocity-dependent forces (dashpot, viscous damping) use the predicted end-of-step velocity
 // v(t+dt/2) + dt/2 F(t)/m, which keeps them second order (the bare half-step velocity lags by
 // dt/2 and makes restitution first order in dt). The tangential spring grows by dt times the
-// half-step relative tangential velocity, which is exactly the relative displacement of the drift. Each loop writes only its own rows, so there are no data races and
-// the result is bitwise identical for any thread count.
+// half-step relative tangential velocity, which is exactly the relative displacement of the drift.
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -27,186 +39,293 @@ namespace sedem {
 template <std::uint32_t Mask> struct Simulation::Stepper {
     using E = Effects<Mask>;
 
+    struct Reach {  // what a drift found: the largest squared displacement since the build, escapes
+        double d2max = 0.0;
+        int out = 0;
+    };
+
+    // One force evaluation of the current positions, then for every disc
+    //   v += kick F/m                         (the end of the current step)
+    //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
     // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
-    static void pair_forces(Simulation &s, double dt_incr) {
+    template <bool Drift>
+    static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
         ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
-        const ContactTable &table = s.table_;
-        const std::uint32_t *pi = pl.i.data(), *pj = pl.j.data();
-        const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
-        const double *rad = p.radius.data(), *im = p.inv_mass.data();
-        const double *f_old_x = p.fx.data(), *f_old_y = p.fy.data();  // F(t): not yet overwritten
-        const double h = 0.5 * dt_incr;
-        const std::int32_t *mat = p.material.data();
-        double *xs = pl.xs.data(), *fx = pl.fx.data(), *fy = pl.fy.data();
-        const std::int64_t np = static_cast<std::int64_t>(pl.size());
-#pragma omp parallel for num_threads(s.team(np)) schedule(static)
-        for (std::int64_t k = 0; k < np; ++k) {
-            const std::uint32_t i = pi[k], j = pj[k];
-            const double dx = x[j] - x[i], dy = y[j] - y[i];
-            const double R = rad[i] + rad[j];
-            const double d2 = dx * dx + dy * dy;
-            if (d2 >= R * R) {
-                xs[k] = 0.0; fx[k] = 0.0; fy[k] = 0.0;
-                if constexpr (E::rotation) { pl.ti[k] = 0.0; pl.tj[k] = 0.0; }
-                if constexpr (E::energy) pl.dissipated[k] = 0.0;
-                continue;
-            }
-            const double d = std::sqrt(d2);
-            double nx = 1.0, ny = 0.0;
-            if (d > 0.0) { nx = dx / d; ny = dy / d; }
-            const double delta = R - d;
-            const ContactParams &cp = table(mat[i], mat[j]);
-            double fn = normal_spring::force(cp.kn, delta);
-            const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
-            double diss = 0.0;
-            if constexpr (E::dashpot) {
-                const double pvx = dvx + h * (f_old_x[j] * im[j] - f_old_x[i] * im[i]);
-                const double pvy = dvy + h * (f_old_y[j] * im[j] - f_old_y[i] * im[i]);
-                const double vn = pvx * nx + pvy * ny;
-                const double c = normal_dashpot::coefficient(cp.zeta, cp.kn, 1.0 / (im[i] + im[j]));
-                fn += normal_dashpot::force(c, vn);
-                if constexpr (E::energy) diss += c * vn * vn * dt_incr;
-            }
-            const double tx = -ny, ty = nx;
-            double vt = dvx * tx + dvy * ty;
-            double ai = 0.0, aj = 0.0;
-            if constexpr (E::rotation) {
-                rotation::lever_arms(rad[i], rad[j], delta, ai, aj);
-                vt -= p.omega[i] * ai + p.omega[j] * aj;
-            }
-            const auto t = tangential_spring::update(xs[k], vt * dt_incr, cp.ks, cp.mu, fn);
-            fx[k] = -fn * nx + t.force * tx;
-            fy[k] = -fn * ny + t.force * ty;
-            if constexpr (E::rotation) { pl.ti[k] = ai * t.force; pl.tj[k] = aj * t.force; }
-            if constexpr (E::energy) pl.dissipated[k] = diss + t.slip_work;
-        }
-    }
-
-    // kick: dt/2 for the second half-kick, 0 to only evaluate forces.
-    static void disc_forces(Simulation &s, double dt_incr, double kick) {
-        ParticleStore &p = s.p_;
-        const PairList &pl = s.pairs_;
         WallList &wl = s.walls_;
         const Segments &sg = s.segments_;
-        const std::vector<Body> &bodies = s.bodies_;
-        const ContactTable &table = s.table_;
-        const std::vector<Material> &mats = s.materials_;
+        const Body *bodies = s.bodies_.data();
+        const ContactParams *table = s.table_.pair.data();
+        const int nmat = s.table_.n;
+        const Material *mats = s.materials_.data();
         const double gx = s.opt_.gravity[0], gy = s.opt_.gravity[1];
         const double nu = s.opt_.viscous_damping;
-        const std::uint32_t *start = pl.start.data(), *entry = pl.entry.data();
-        const double *pfx = pl.fx.data(), *pfy = pl.fy.data();
-        const double h = 0.5 * dt_incr;
+        const double h = 0.5 * dt_incr, hd = 0.5 * dt;
+        const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
+        const double xmax = s.opt_.domain_max[0], ymax = s.opt_.domain_max[1];
+
+        // Every array is distinct: __restrict lets the compiler keep values in registers across
+        // the stores of the pass.
+        double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
+        const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
+        const double *__restrict mass = p.mass.data();
+        const double *__restrict xb = p.x_built.data(), *__restrict yb = p.y_built.data();
+        const std::int32_t *__restrict mat = p.material.data();
+        double *__restrict omega = p.omega.data(), *__restrict angle = p.angle.data();
+        double *__restrict torque = p.torque.data();
+        const double *__restrict inv_inertia = p.inv_inertia.data();
+        double *__restrict disc_diss = p.dissipated.data();
+
+        const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
+        double *__restrict xs = pl.xs.data();
+        double *__restrict acc_x = pl.acc_x.data(), *__restrict acc_y = pl.acc_y.data();
+        double *__restrict acc_t = pl.acc_t.data();
+        double *__restrict efx = pl.fx.data(), *__restrict efy = pl.fy.data(), *__restrict etj = pl.tj.data();
+        const std::uint8_t *__restrict late = pl.late.data();
+        const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
+        const std::uint32_t *late_pair = pl.late_pair.data();
+
+        const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wseg = wl.segment.data();
+        double *__restrict wxs = wl.xs.data();
+        std::int8_t *__restrict wside = wl.side.data();
+
         const std::int64_t n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for num_threads(s.team(n)) schedule(static)
-        for (std::int64_t ii = 0; ii < n; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
-            const double m = p.mass[i];
-            double fx = m * gx, fy = m * gy, tq = 0.0, diss = 0.0;
-            for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
-                const std::uint32_t k = entry[e] & ~PairList::j_side;
-                if (entry[e] & PairList::j_side) {
-                    fx -= pfx[k]; fy -= pfy[k];
-                    if constexpr (E::rotation) tq += pl.tj[k];
-                } else {
-                    fx += pfx[k]; fy += pfy[k];
-                    if constexpr (E::rotation) tq += pl.ti[k];
-                    if constexpr (E::energy) diss += pl.dissipated[k];
-                }
-            }
-            const double vxi = p.vx[i], vyi = p.vy[i];
-            const double im = p.inv_mass[i];
-            // Predicted end-of-step velocity for the velocity-dependent forces (see top).
-            const double pvx = vxi + h * p.fx[i] * im, pvy = vyi + h * p.fy[i] * im;
-            for (std::uint32_t w = wl.start[i]; w < wl.start[i + 1]; ++w) {
-                const std::uint32_t sgi = wl.segment[w];
-                WallGeometry g;
-                if (!wall_geometry(sg, sgi, p.x[i], p.y[i], p.radius[i], wl.side[w], g)) {
-                    wl.side[w] = 0; wl.xs[w] = 0.0;
-                    continue;
-                }
-                wl.side[w] = g.side;
-                const Body &bd = bodies[sg.body[sgi]];
-                const ContactParams &cp = table(p.material[i], p.material[i]);
-                double wvx = 0.0, wvy = 0.0;
-                if constexpr (E::motion) {
-                    wvx = bd.vx - bd.omega * (g.cy - bd.pivot_y);
-                    wvy = bd.vy + bd.omega * (g.cx - bd.pivot_x);
-                }
-                const double dvx = vxi - wvx, dvy = vyi - wvy;
-                double fn = normal_spring::force(cp.kn, g.overlap);
-                if constexpr (E::dashpot) {
-                    const double vn = (pvx - wvx) * g.nx + (pvy - wvy) * g.ny;
-                    const double c = normal_dashpot::coefficient(
-                        mats[p.material[i]].normal_damping_ratio, cp.kn, m);
-                    fn += normal_dashpot::force(c, vn);
-                    if constexpr (E::energy) diss += c * vn * vn * dt_incr;
-                }
-                const double tx = -g.ny, ty = g.nx;
-                double vt = dvx * tx + dvy * ty;
-                if constexpr (E::rotation) vt -= g.arm * p.omega[i];
-                const auto t = tangential_spring::update(wl.xs[w], vt * dt_incr, cp.ks, bd.friction, fn);
-                fx += fn * g.nx - t.force * tx;
-                fy += fn * g.ny - t.force * ty;
-                if constexpr (E::rotation) tq += g.arm * t.force;
-                if constexpr (E::energy) diss += t.slip_work;
-            }
-            if constexpr (E::viscous) {
-                fx += viscous_damping::force(nu, pvx);
-                fy += viscous_damping::force(nu, pvy);
-                if constexpr (E::energy) diss += nu * (pvx * pvx + pvy * pvy) * dt_incr;
-            }
-            p.fx[i] = fx;
-            p.fy[i] = fy;
-            p.vx[i] = vxi + kick * fx * im;
-            p.vy[i] = vyi + kick * fy * im;
+        const std::int64_t B = PairList::block_rows;
+        const std::int64_t nblocks = (n + B - 1) / B;
+        const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
+
+        // The end of a disc's step once its force is complete; returns the squared displacement
+        // since the build, negative when the disc left the domain box (or is not finite). Captures
+        // by value so that no store of the pass can be taken to change a captured scalar.
+        auto finish = [=](std::size_t i, double fx, double fy, double tq) -> double {
+            f_x[i] = fx;
+            f_y[i] = fy;
+            const double imi = im[i];
+            double vxi = vx[i] + kick * fx * imi, vyi = vy[i] + kick * fy * imi;
             if constexpr (E::rotation) {
-                p.torque[i] = tq;
-                p.omega[i] += kick * tq * p.inv_inertia[i];
+                torque[i] = tq;
+                omega[i] += kick * tq * inv_inertia[i];
             }
-            if constexpr (E::energy) p.dissipated[i] += diss;
+            double d2 = 0.0;
+            if constexpr (Drift) {
+                vxi += hd * fx * imi;
+                vyi += hd * fy * imi;
+                const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
+                x[i] = xi;
+                y[i] = yi;
+                if constexpr (E::rotation) {
+                    omega[i] += hd * tq * inv_inertia[i];
+                    angle[i] += dt * omega[i];
+                }
+                const double ddx = xi - xb[i], ddy = yi - yb[i];
+                d2 = ddx * ddx + ddy * ddy;
+                // NaN fails every comparison and so counts as outside.
+                const bool inside = (xi >= xmin) & (xi <= xmax) & (yi >= ymin) & (yi <= ymax);
+                d2 = inside ? d2 : -1.0;
+            }
+            vx[i] = vxi;
+            vy[i] = vyi;
+            return d2;
+        };
+
+        double d2max = 0.0;
+        int out = 0;
+#pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
+        {
+#pragma omp for schedule(static)
+            for (std::int64_t b = 0; b < nblocks; ++b) {
+                double d2m = 0.0, escaped = 0.0;
+                const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
+                const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
+                for (std::uint32_t i = r0; i < r1; ++i) {
+                    // Reactions from earlier rows of this block.
+                    double fx = acc_x[i], fy = acc_y[i], tq = 0.0, diss = 0.0;
+                    acc_x[i] = 0.0;
+                    acc_y[i] = 0.0;
+                    if constexpr (E::rotation) { tq = acc_t[i]; acc_t[i] = 0.0; }
+                    const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], imi = im[i];
+                    const ContactParams *cp_row = table + static_cast<std::ptrdiff_t>(mat[i]) * nmat;
+                    double aix = 0.0, aiy = 0.0, wi = 0.0;  // dashpot: F(t)/m of i; rotation: omega
+                    if constexpr (E::dashpot) { aix = f_x[i] * imi; aiy = f_y[i] * imi; }
+                    if constexpr (E::rotation) wi = omega[i];
+                    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+                        const std::uint32_t j = pj[k];
+                        const double dx = x[j] - xi, dy = y[j] - yi;
+                        const double R = ri + rad[j];
+                        const double d2 = dx * dx + dy * dy;
+                        if (d2 >= R * R) {
+                            xs[k] = 0.0;
+                            if (j >= r1) {
+                                efx[k] = 0.0; efy[k] = 0.0;
+                                if constexpr (E::rotation) etj[k] = 0.0;
+                            }
+                            continue;
+                        }
+                        const double d = std::sqrt(d2);
+                        double nx = 1.0, ny = 0.0;
+                        if (d > 0.0) { const double inv = 1.0 / d; nx = dx * inv; ny = dy * inv; }
+                        const double delta = R - d;
+                        const ContactParams &cp = cp_row[mat[j]];
+                        double fn = normal_spring::force(cp.kn, delta);
+                        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+                        if constexpr (E::dashpot) {
+                            const double pvx = dvx + h * (f_x[j] * im[j] - aix);
+                            const double pvy = dvy + h * (f_y[j] * im[j] - aiy);
+                            const double vn = pvx * nx + pvy * ny;
+                            const double c = normal_dashpot::coefficient(cp.zeta, cp.kn, 1.0 / (imi + im[j]));
+                            fn += normal_dashpot::force(c, vn);
+                            if constexpr (E::energy) diss += c * vn * vn * dt_incr;
+                        }
+                        const double tx = -ny, ty = nx;
+                        double vt = dvx * tx + dvy * ty;
+                        double ai = 0.0, aj = 0.0;
+                        if constexpr (E::rotation) {
+                            rotation::lever_arms(ri, rad[j], delta, ai, aj);
+                            vt -= wi * ai + omega[j] * aj;
+                        }
+                        const auto t = tangential_spring::update(xs[k], vt * dt_incr, cp.ks, cp.mu, fn);
+                        const double pfx = -fn * nx + t.force * tx;  // on i from j
+                        const double pfy = -fn * ny + t.force * ty;
+                        fx += pfx;
+                        fy += pfy;
+                        if constexpr (E::rotation) tq += ai * t.force;
+                        if constexpr (E::energy) diss += t.slip_work;
+                        if (j < r1) {
+                            acc_x[j] -= pfx;
+                            acc_y[j] -= pfy;
+                            if constexpr (E::rotation) acc_t[j] += aj * t.force;
+                        } else {
+                            efx[k] = pfx;
+                            efy[k] = pfy;
+                            if constexpr (E::rotation) etj[k] = aj * t.force;
+                        }
+                    }
+
+                    const double m = mass[i];
+                    // Predicted end-of-step velocity for the velocity-dependent forces (see top).
+                    const double pvx = vxi + h * f_x[i] * imi, pvy = vyi + h * f_y[i] * imi;
+                    for (std::uint32_t w = wstart[i]; w < wstart[i + 1]; ++w) {
+                        const std::uint32_t sgi = wseg[w];
+                        WallGeometry g;
+                        if (!wall_geometry(sg, sgi, xi, yi, ri, wside[w], g)) {
+                            wside[w] = 0;
+                            wxs[w] = 0.0;
+                            continue;
+                        }
+                        wside[w] = g.side;
+                        const Body &bd = bodies[sg.body[sgi]];
+                        const ContactParams &cp = cp_row[mat[i]];
+                        double wvx = 0.0, wvy = 0.0;
+                        if constexpr (E::motion) {
+                            wvx = bd.vx - bd.omega * (g.cy - bd.pivot_y);
+                            wvy = bd.vy + bd.omega * (g.cx - bd.pivot_x);
+                        }
+                        const double dvx = vxi - wvx, dvy = vyi - wvy;
+                        double fn = normal_spring::force(cp.kn, g.overlap);
+                        if constexpr (E::dashpot) {
+                            const double vn = (pvx - wvx) * g.nx + (pvy - wvy) * g.ny;
+                            const double c = normal_dashpot::coefficient(mats[mat[i]].normal_damping_ratio, cp.kn, m);
+                            fn += normal_dashpot::force(c, vn);
+                            if constexpr (E::energy) diss += c * vn * vn * dt_incr;
+                        }
+                        const double tx = -g.ny, ty = g.nx;
+                        double vt = dvx * tx + dvy * ty;
+                        if constexpr (E::rotation) vt -= g.arm * wi;
+                        const auto t = tangential_spring::update(wxs[w], vt * dt_incr, cp.ks, bd.friction, fn);
+                        fx += fn * g.nx - t.force * tx;
+                        fy += fn * g.ny - t.force * ty;
+                        if constexpr (E::rotation) tq += g.arm * t.force;
+                        if constexpr (E::energy) diss += t.slip_work;
+                    }
+                    if constexpr (E::viscous) {
+                        fx += viscous_damping::force(nu, pvx);
+                        fy += viscous_damping::force(nu, pvy);
+                        if constexpr (E::energy) diss += nu * (pvx * pvx + pvy * pvy) * dt_incr;
+                    }
+                    fx += m * gx;
+                    fy += m * gy;
+                    if constexpr (E::energy) disc_diss[i] += diss;
+                    if (late[i]) {  // a pair from an earlier block acts on i: finished below
+                        acc_x[i] = fx;
+                        acc_y[i] = fy;
+                        if constexpr (E::rotation) acc_t[i] = tq;
+                    } else {
+                        const double d2 = finish(i, fx, fy, tq);
+                        d2m = d2 > d2m ? d2 : d2m;
+                        escaped = d2 < escaped ? d2 : escaped;
+                    }
+                }
+                d2max = d2m > d2max ? d2m : d2max;
+                out |= escaped < 0.0;
+            }
+            // Late rows: add the forces of pairs from earlier blocks (stored with the pair, force on
+            // the pair's i, so minus here), in a fixed order.
+#pragma omp for schedule(static)
+            for (std::int64_t m = 0; m < nlate; ++m) {
+                const std::uint32_t i = late_rows[m];
+                double fx = acc_x[i], fy = acc_y[i], tq = 0.0;
+                acc_x[i] = 0.0;
+                acc_y[i] = 0.0;
+                if constexpr (E::rotation) { tq = acc_t[i]; acc_t[i] = 0.0; }
+                for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
+                    const std::uint32_t k = late_pair[e];
+                    fx -= efx[k];
+                    fy -= efy[k];
+                    if constexpr (E::rotation) tq += etj[k];
+                }
+                const double d2 = finish(i, fx, fy, tq);
+                d2max = d2 > d2max ? d2 : d2max;
+                out |= d2 < 0.0;
+            }
         }
+        return {d2max, out};
     }
 
-    static void forces(Simulation &s) {
-        pair_forces(s, 0.0);
-        disc_forces(s, 0.0, 0.0);
-    }
-
-    static void run(Simulation &s, std::uint64_t nsteps, double dt) {
+    // Only the first half of a step (v += dt/2 F/m, x += dt v): the start of every run, since
+    // between runs the state is at whole steps.
+    static Reach drift(Simulation &s, double dt) {
+        ParticleStore &p = s.p_;
         const double h = 0.5 * dt;
         const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
         const double xmax = s.opt_.domain_max[0], ymax = s.opt_.domain_max[1];
-        for (std::uint64_t step = 0; step < nsteps; ++step) {
-            ParticleStore &p = s.p_;
-            const std::int64_t n = static_cast<std::int64_t>(p.size());
-            double d2max = 0.0;
-            int out = 0;
+        const std::int64_t n = static_cast<std::int64_t>(p.size());
+        double d2max = 0.0;
+        int out = 0;
 #pragma omp parallel for num_threads(s.team(n)) schedule(static) reduction(max : d2max) reduction(| : out)
-            for (std::int64_t ii = 0; ii < n; ++ii) {
-                const std::size_t i = static_cast<std::size_t>(ii);
-                const double im = p.inv_mass[i];
-                const double vx = p.vx[i] + h * p.fx[i] * im;
-                const double vy = p.vy[i] + h * p.fy[i] * im;
-                const double x = p.x[i] + dt * vx;
-                const double y = p.y[i] + dt * vy;
-                p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
-                if constexpr (E::rotation) {
-                    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
-                    p.angle[i] += dt * p.omega[i];
-                }
-                const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
-                const double d2 = ddx * ddx + ddy * ddy;
-                d2max = d2 > d2max ? d2 : d2max;
-                // NaN fails every comparison and so counts as outside.
-                out |= !(x >= xmin && x <= xmax && y >= ymin && y <= ymax);
+        for (std::int64_t ii = 0; ii < n; ++ii) {
+            const std::size_t i = static_cast<std::size_t>(ii);
+            const double im = p.inv_mass[i];
+            const double vx = p.vx[i] + h * p.fx[i] * im;
+            const double vy = p.vy[i] + h * p.fy[i] * im;
+            const double x = p.x[i] + dt * vx;
+            const double y = p.y[i] + dt * vy;
+            p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
+            if constexpr (E::rotation) {
+                p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
+                p.angle[i] += dt * p.omega[i];
             }
+            const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
+            const double d2 = ddx * ddx + ddy * ddy;
+            d2max = d2 > d2max ? d2 : d2max;
+            out |= !(x >= xmin && x <= xmax && y >= ymin && y <= ymax);
+        }
+        return {d2max, out};
+    }
+
+    static void forces(Simulation &s) { pass<false>(s, 0.0, 0.0, 0.0); }
+
+    static void run(Simulation &s, std::uint64_t nsteps, double dt) {
+        const double h = 0.5 * dt;
+        Reach reach = drift(s, dt);
+        for (std::uint64_t step = 0; step < nsteps; ++step) {
             if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
             s.time_ += dt;
             ++s.steps_;
-            if (out || s.needs_rebuild(std::sqrt(d2max))) s.rebuild();
-            pair_forces(s, dt);
-            disc_forces(s, dt, h);
+            if (reach.out || s.needs_rebuild(std::sqrt(reach.d2max))) s.rebuild();
+            if (step + 1 < nsteps) reach = pass<true>(s, dt, h, dt);
+            else pass<false>(s, dt, h, 0.0);
         }
     }
 };

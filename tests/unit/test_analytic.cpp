@@ -2,6 +2,8 @@
 // convergence of velocity Verlet, and the dissipated-energy balance.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <random>
 
@@ -81,6 +83,8 @@ EnergyRun undamped_gas(double safety, std::uint64_t steps) {
 
 TEST(Analytic, UndampedEnergyDriftBounded) {
     const EnergyRun a = undamped_gas(0.1, 100000), b = undamped_gas(0.05, 200000);
+    std::printf("undamped gas: fluctuation %.3g (dt) %.3g (dt/2), drift %.3g, %.3g of E0\n", a.fluctuation,
+                b.fluctuation, a.drift, b.drift);
     // Stated tolerances at the default dt: fluctuation < 4e-3 of E0 and the drift (mean of the
     // last 10% minus the first 10%) stays inside it; halving dt shrinks the fluctuation at least
     // 3-fold (O(dt^2)) and the drift with it, so the drift is integration error, not a secular
