@@ -103,15 +103,16 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             f_x[i] = fx;
             f_y[i] = fy;
             const double imi = im[i];
-            double vxi = vx[i] + kick * fx * imi, vyi = vy[i] + kick * fy * imi;
+            const double ax = fx * imi, ay = fy * imi;
+            double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
             if constexpr (E::rotation) {
                 torque[i] = tq;
                 omega[i] += kick * tq * inv_inertia[i];
             }
             double d2 = 0.0;
             if constexpr (Drift) {
-                vxi += hd * fx * imi;
-                vyi += hd * fy * imi;
+                vxi += hd * ax;
+                vyi += hd * ay;
                 const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
                 x[i] = xi;
                 y[i] = yi;

@@ -375,9 +375,10 @@ TEST(DeltaRun, FaultAtTenTimesThePapersRate) {
 // The cumulative_strain effect on the demo delta. Composed increments agree with the direct strain
 // between two states: for discs present at both 100 and 150 ka, F(150) F(100)^-1 (the increments
 // composed over the 50 ka between) and the single least-squares fit between the two states give
-// maximum shear strains with a rank correlation above 0.85 and a median ratio within 10% of 1
-// (measured 0.94 and 1.000 over 280 discs; they differ where the deformation is not homogeneous
-// over a neighbourhood). And strain accumulates: the discs deposited in the first third of the run
+// maximum shear strains with a rank correlation above 0.7 and a median ratio within 10% of 1
+// (they differ where the deformation is not homogeneous over a neighbourhood, so the correlation
+// depends on how much of the deposit slumped in the interval, which is chaotic: two runs that
+// differ only in the rounding of the force sums gave 0.94 and 0.81, with median ratios of 1.000). And strain accumulates: the discs deposited in the first third of the run
 // carry more cumulative shear (median) than those of the last third (measured 0.115 and 0.053).
 // Without the effect the snapshot has no block.
 TEST(DeltaRun, DemoCumulativeStrainComposesAndAccumulates) {
@@ -455,7 +456,7 @@ TEST(DeltaRun, DemoCumulativeStrainComposesAndAccumulates) {
     const double median_ratio = ratio[ratio.size() / 2];
     std::printf("composed vs direct over 100-150 ka: %zu discs, Spearman %.3f, median ratio %.3f\n",
                 composed_g.size(), spearman, median_ratio);
-    EXPECT_GT(spearman, 0.85);
+    EXPECT_GT(spearman, 0.7);
     EXPECT_NEAR(median_ratio, 1.0, 0.1);
 
     std::vector<double> old_g, young_g;
