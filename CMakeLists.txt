@@ -10,6 +10,10 @@ option(SEDEM_BUILD_BENCH "Build the benchmarks" ON)
 # The pair and disc loops gain ~1.6x from the host's vector units and FMA (measured on Exp 1).
 # Turn off for a binary that must run on other CPUs; results then differ in the last bits.
 option(SEDEM_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+# Effects whose stepping loops are compiled in (bit mask of sedem_effect, default all). Only the
+# effects benchmark (bench/perf.py) builds with less, to show that an effect compiled in but off
+# costs nothing against the same loop with it compiled out.
+set(SEDEM_COMPILED_EFFECTS 31 CACHE STRING "Bit mask of the effects compiled into the stepper (31 = all)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -39,8 +43,10 @@ target_include_directories(sedem_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sedem_core PUBLIC OpenMP::OpenMP_CXX)
-# No code reads errno after a math call: without it sqrt is one instruction, not a call check.
-target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno)
+# No code reads errno after a math call (sqrt is then one instruction, not a call check) or the
+# floating-point exception flags (so branch-free selects over a division may vectorise).
+target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno -fno-trapping-math)
+target_compile_definitions(sedem_core PRIVATE SEDEM_COMPILED_EFFECTS=${SEDEM_COMPILED_EFFECTS})
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).
 add_library(sedem SHARED lib/capi/capi.cpp)

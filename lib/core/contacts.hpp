@@ -16,9 +16,9 @@ struct PairList {
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i then j
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
     std::vector<double> xs;           // tangential spring history (m); 0 when apart
-    // Pairs whose j lies in a later block keep their force with the pair: force on i (N/m) and,
-    // with rotation, the torque on j (N m/m). Unused for the other pairs.
-    std::vector<double> fx, fy, tj;
+    // Each pair's force of the current pass (force on i from j, N/m), torques on i and j (N m/m,
+    // rotation effect only) and dissipated work (J/m, energy effect only).
+    std::vector<double> fx, fy, ti, tj, dissipated;
     // Per row: sum of the reactions of earlier rows of its block during a pass (zero between
     // passes); for late rows, the force without the cross-block pairs until they are added.
     std::vector<double> acc_x, acc_y, acc_t;
@@ -31,7 +31,7 @@ struct PairList {
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(xs); add(fx); add(fy); add(tj); add(acc_x); add(acc_y); add(acc_t);
+        add(i); add(j); add(start); add(xs); add(fx); add(fy); add(ti); add(tj); add(dissipated); add(acc_x); add(acc_y); add(acc_t);
         add(late); add(late_rows); add(late_start); add(late_pair);
         return b;
     }

@@ -48,6 +48,9 @@ Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
     p_.enable(o.effects & effect::rotation, o.effects & effect::energy_tracking);
     step_fn_ = step_table_[o.effects];
     force_fn_ = force_table_[o.effects];
+    if (!step_fn_)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "effects 0x", std::hex, o.effects, ": this build compiles only the effects 0x",
+             compiled_effects(), " (CMake SEDEM_COMPILED_EFFECTS)");
     pairs_.start.assign(1, 0);
     walls_.start.assign(1, 0);
 }
@@ -389,7 +392,7 @@ void Simulation::rebuild() {
     }
     for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
     const std::size_t npairs = count[n];
-    const bool rot = opt_.effects & effect::rotation;
+    const bool rot = opt_.effects & effect::rotation, energy = opt_.effects & effect::energy_tracking;
     pairs_.i.resize(npairs);
     pairs_.j.resize(npairs);
     pairs_.start.assign(count.begin(), count.end());
@@ -403,11 +406,13 @@ void Simulation::rebuild() {
             ++w;
         });
     }
-    // Block layout of the force pass (stepper.cpp): per-pair storage for pairs into a later block,
-    // per-row accumulators, and the late rows with their cross-block pairs in pair order.
+    // Block layout of the force pass (stepper.cpp): per-pair forces, per-row accumulators, and the
+    // late rows with their cross-block pairs in pair order.
     pairs_.fx.assign(npairs, 0.0);
     pairs_.fy.assign(npairs, 0.0);
+    pairs_.ti.assign(rot ? npairs : 0, 0.0);
     pairs_.tj.assign(rot ? npairs : 0, 0.0);
+    pairs_.dissipated.assign(energy ? npairs : 0, 0.0);
     pairs_.acc_x.assign(n, 0.0);
     pairs_.acc_y.assign(n, 0.0);
     pairs_.acc_t.assign(rot ? n : 0, 0.0);

@@ -98,6 +98,8 @@ public:
 
     // The stepping loop, one instantiation per effect combination (stepper.cpp).
     template <std::uint32_t Mask> struct Stepper;
+    // Effects whose loops this build has (CMake SEDEM_COMPILED_EFFECTS; all by default).
+    static std::uint32_t compiled_effects();
 
 private:
     double mass_min() const;
@@ -151,8 +153,11 @@ private:
     mutable std::vector<std::uint32_t> id_order_;
     mutable bool id_order_valid_ = false;
 
+public:
     using StepFn = void (*)(Simulation &, std::uint64_t, double);
     using ForceFn = void (*)(Simulation &);
+
+private:
     StepFn step_fn_;
     ForceFn force_fn_;
     static const std::array<StepFn, 1u << effect::count> step_table_;

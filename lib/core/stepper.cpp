@@ -48,6 +48,81 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     //   v += kick F/m                         (the end of the current step)
     //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
     // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
+    // Phase 1 of a block: the force of every pair k in [k0, k1), written with the pair (force on
+    // i from j, torques on i and j, dissipation), from positions and velocities no row of the
+    // block has changed yet. Branch-free so that it vectorises (gathers of the discs' state):
+    // a pair that does not touch computes the same arithmetic and is masked to zero.
+    template <bool OneMaterial>
+    static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr) {
+        const ParticleStore &p = s.p_;
+        PairList &pl = s.pairs_;
+        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        const double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
+        const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
+        const double *__restrict omega = p.omega.data();
+        const std::int32_t *__restrict mat = p.material.data();
+        const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
+        double *__restrict xs = pl.xs.data(), *__restrict pfx = pl.fx.data(), *__restrict pfy = pl.fy.data();
+        double *__restrict pti = pl.ti.data(), *__restrict ptj = pl.tj.data(), *__restrict pdiss = pl.dissipated.data();
+        const ContactParams *table = s.table_.pair.data();
+        const int nmat = s.table_.n;
+        const ContactParams one = table[0];
+        const double h = 0.5 * dt_incr;
+#pragma omp simd
+        for (std::size_t k = k0; k < k1; ++k) {
+            const std::uint32_t i = pi[k], j = pj[k];
+            const double dx = x[j] - x[i], dy = y[j] - y[i];
+            const double R = rad[i] + rad[j];
+            const double d2 = dx * dx + dy * dy;
+            const bool touch = d2 < R * R;
+            const double d = std::sqrt(d2);
+            const bool apart = d > 0.0;  // coincident centres: normal along +x
+            const double inv = apart ? 1.0 / d : 0.0;
+            const double nx = apart ? dx * inv : 1.0, ny = apart ? dy * inv : 0.0;
+            const double delta = R - d;
+            double kn = one.kn, ks = one.ks, mu = one.mu, zeta = one.zeta;
+            if constexpr (!OneMaterial) {
+                const ContactParams &cp = table[mat[i] * nmat + mat[j]];
+                kn = cp.kn; ks = cp.ks; mu = cp.mu; zeta = cp.zeta;
+            }
+            double fn = touch ? normal_spring::force(kn, delta) : 0.0;
+            const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
+            double diss = 0.0;
+            if constexpr (E::dashpot) {
+                const double pvx = dvx + h * (f_x[j] * im[j] - f_x[i] * im[i]);
+                const double pvy = dvy + h * (f_y[j] * im[j] - f_y[i] * im[i]);
+                const double vn = pvx * nx + pvy * ny;
+                const double c = normal_dashpot::coefficient(zeta, kn, 1.0 / (im[i] + im[j]));
+                fn += touch ? normal_dashpot::force(c, vn) : 0.0;
+                if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
+            }
+            const double tx = -ny, ty = nx;
+            double vt = dvx * tx + dvy * ty;
+            double ai = 0.0, aj = 0.0;
+            if constexpr (E::rotation) {
+                rotation::lever_arms(rad[i], rad[j], delta, ai, aj);
+                vt -= omega[i] * ai + omega[j] * aj;
+            }
+            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp), as selects.
+            double xsn = xs[k] + vt * dt_incr;
+            double ft = ks * xsn;
+            const double cap = mu * (fn > 0.0 ? fn : 0.0);
+            const bool slip = std::fabs(ft) > cap;
+            const double capped = std::copysign(cap, ft);
+            if constexpr (E::energy) diss += touch && slip ? capped * (ft - capped) / ks : 0.0;
+            xsn = slip ? capped / ks : xsn;
+            ft = slip ? capped : ft;
+            xsn = touch ? xsn : 0.0;
+            ft = touch ? ft : 0.0;
+            xs[k] = xsn;
+            pfx[k] = -fn * nx + ft * tx;
+            pfy[k] = -fn * ny + ft * ty;
+            if constexpr (E::rotation) { pti[k] = ai * ft; ptj[k] = aj * ft; }
+            if constexpr (E::energy) pdiss[k] = diss;
+        }
+    }
+
     template <bool Drift>
     static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
         ParticleStore &p = s.p_;
@@ -79,10 +154,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double *__restrict disc_diss = p.dissipated.data();
 
         const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
-        double *__restrict xs = pl.xs.data();
+
         double *__restrict acc_x = pl.acc_x.data(), *__restrict acc_y = pl.acc_y.data();
         double *__restrict acc_t = pl.acc_t.data();
-        double *__restrict efx = pl.fx.data(), *__restrict efy = pl.fy.data(), *__restrict etj = pl.tj.data();
+        const double *__restrict efx = pl.fx.data(), *__restrict efy = pl.fy.data();
+        const double *__restrict eti = pl.ti.data(), *__restrict etj = pl.tj.data(), *__restrict epd = pl.dissipated.data();
         const std::uint8_t *__restrict late = pl.late.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data();
@@ -140,6 +216,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 double d2m = 0.0, escaped = 0.0;
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
                 const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
+                if (nmat == 1) pair_block<true>(s, start[r0], start[r1], dt_incr);
+                else pair_block<false>(s, start[r0], start[r1], dt_incr);
                 for (std::uint32_t i = r0; i < r1; ++i) {
                     // Reactions from earlier rows of this block.
                     double fx = acc_x[i], fy = acc_y[i], tq = 0.0, diss = 0.0;
@@ -148,59 +226,19 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     if constexpr (E::rotation) { tq = acc_t[i]; acc_t[i] = 0.0; }
                     const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], imi = im[i];
                     const ContactParams *cp_row = table + static_cast<std::ptrdiff_t>(mat[i]) * nmat;
-                    double aix = 0.0, aiy = 0.0, wi = 0.0;  // dashpot: F(t)/m of i; rotation: omega
-                    if constexpr (E::dashpot) { aix = f_x[i] * imi; aiy = f_y[i] * imi; }
+                    double wi = 0.0;  // rotation: omega of i for the wall contacts
                     if constexpr (E::rotation) wi = omega[i];
                     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-                        const std::uint32_t j = pj[k];
-                        const double dx = x[j] - xi, dy = y[j] - yi;
-                        const double R = ri + rad[j];
-                        const double d2 = dx * dx + dy * dy;
-                        if (d2 >= R * R) {
-                            xs[k] = 0.0;
-                            if (j >= r1) {
-                                efx[k] = 0.0; efy[k] = 0.0;
-                                if constexpr (E::rotation) etj[k] = 0.0;
-                            }
-                            continue;
-                        }
-                        const double d = std::sqrt(d2);
-                        double nx = 1.0, ny = 0.0;
-                        if (d > 0.0) { const double inv = 1.0 / d; nx = dx * inv; ny = dy * inv; }
-                        const double delta = R - d;
-                        const ContactParams &cp = cp_row[mat[j]];
-                        double fn = normal_spring::force(cp.kn, delta);
-                        const double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-                        if constexpr (E::dashpot) {
-                            const double pvx = dvx + h * (f_x[j] * im[j] - aix);
-                            const double pvy = dvy + h * (f_y[j] * im[j] - aiy);
-                            const double vn = pvx * nx + pvy * ny;
-                            const double c = normal_dashpot::coefficient(cp.zeta, cp.kn, 1.0 / (imi + im[j]));
-                            fn += normal_dashpot::force(c, vn);
-                            if constexpr (E::energy) diss += c * vn * vn * dt_incr;
-                        }
-                        const double tx = -ny, ty = nx;
-                        double vt = dvx * tx + dvy * ty;
-                        double ai = 0.0, aj = 0.0;
-                        if constexpr (E::rotation) {
-                            rotation::lever_arms(ri, rad[j], delta, ai, aj);
-                            vt -= wi * ai + omega[j] * aj;
-                        }
-                        const auto t = tangential_spring::update(xs[k], vt * dt_incr, cp.ks, cp.mu, fn);
-                        const double pfx = -fn * nx + t.force * tx;  // on i from j
-                        const double pfy = -fn * ny + t.force * ty;
+                        const double pfx = efx[k], pfy = efy[k];
                         fx += pfx;
                         fy += pfy;
-                        if constexpr (E::rotation) tq += ai * t.force;
-                        if constexpr (E::energy) diss += t.slip_work;
-                        if (j < r1) {
+                        if constexpr (E::rotation) tq += eti[k];
+                        if constexpr (E::energy) diss += epd[k];
+                        const std::uint32_t j = pj[k];
+                        if (j < r1) {  // a later row of this block; otherwise j is late (below)
                             acc_x[j] -= pfx;
                             acc_y[j] -= pfy;
-                            if constexpr (E::rotation) acc_t[j] += aj * t.force;
-                        } else {
-                            efx[k] = pfx;
-                            efy[k] = pfy;
-                            if constexpr (E::rotation) etj[k] = aj * t.force;
+                            if constexpr (E::rotation) acc_t[j] += etj[k];
                         }
                     }
 
@@ -331,19 +369,34 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     }
 };
 
+#ifndef SEDEM_COMPILED_EFFECTS
+#define SEDEM_COMPILED_EFFECTS 31
+#endif
+constexpr std::uint32_t compiled_effects = SEDEM_COMPILED_EFFECTS & effect::all;
+
 namespace {
-template <std::size_t... M>
-constexpr std::array<void (*)(Simulation &, std::uint64_t, double), sizeof...(M)>
-make_step_table(std::index_sequence<M...>) {
-    return {&Simulation::Stepper<static_cast<std::uint32_t>(M)>::run...};
+// A combination outside the compiled effects has no loop (nullptr; the constructor refuses it).
+template <std::uint32_t M> constexpr Simulation::StepFn step_entry() {
+    if constexpr ((M & ~compiled_effects) == 0) return &Simulation::Stepper<M>::run;
+    else return nullptr;
+}
+template <std::uint32_t M> constexpr Simulation::ForceFn force_entry() {
+    if constexpr ((M & ~compiled_effects) == 0) return &Simulation::Stepper<M>::forces;
+    else return nullptr;
 }
 template <std::size_t... M>
-constexpr std::array<void (*)(Simulation &), sizeof...(M)> make_force_table(std::index_sequence<M...>) {
-    return {&Simulation::Stepper<static_cast<std::uint32_t>(M)>::forces...};
+constexpr std::array<Simulation::StepFn, sizeof...(M)> make_step_table(std::index_sequence<M...>) {
+    return {step_entry<static_cast<std::uint32_t>(M)>()...};
+}
+template <std::size_t... M>
+constexpr std::array<Simulation::ForceFn, sizeof...(M)> make_force_table(std::index_sequence<M...>) {
+    return {force_entry<static_cast<std::uint32_t>(M)>()...};
 }
 }  // namespace
 
-// Every combination of the effects in physics/effects.hpp.
+std::uint32_t Simulation::compiled_effects() { return sedem::compiled_effects; }
+
+// Every combination of the effects in physics/effects.hpp (that this build compiles).
 const std::array<Simulation::StepFn, 1u << effect::count> Simulation::step_table_ =
     make_step_table(std::make_index_sequence<1u << effect::count>{});
 const std::array<Simulation::ForceFn, 1u << effect::count> Simulation::force_table_ =
