@@ -24,7 +24,6 @@ struct PairList {
     std::vector<double> acc_x, acc_y, acc_t;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
     // cross-block pairs late_pair[late_start[m] .. late_start[m+1]).
-    std::vector<std::uint8_t> late;   // per row, 1 = late
     std::vector<std::uint32_t> late_rows, late_start, late_pair;
 
     std::size_t size() const { return i.size(); }
@@ -32,7 +31,7 @@ struct PairList {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(i); add(j); add(start); add(xs); add(fx); add(fy); add(ti); add(tj); add(dissipated); add(acc_x); add(acc_y); add(acc_t);
-        add(late); add(late_rows); add(late_start); add(late_pair);
+        add(late_rows); add(late_start); add(late_pair);
         return b;
     }
 };
@@ -40,11 +39,12 @@ struct PairList {
 struct WallList {
     // Candidates sorted by disc row: for row p, entries [start[p], start[p+1]).
     std::vector<std::uint32_t> start, segment;
+    std::vector<std::uint32_t> rows;   // rows with at least one candidate, ascending
     std::vector<double> xs;            // tangential spring history (m)
     std::vector<std::int8_t> side;     // side of the segment when the contact began; 0 = apart
     std::size_t size() const { return segment.size(); }
     std::size_t memory_bytes() const {
-        return start.capacity() * 4 + segment.capacity() * 4 + xs.capacity() * 8 + side.capacity();
+        return start.capacity() * 4 + segment.capacity() * 4 + rows.capacity() * 4 + xs.capacity() * 8 + side.capacity();
     }
 };
 

@@ -416,7 +416,6 @@ void Simulation::rebuild() {
     pairs_.acc_x.assign(n, 0.0);
     pairs_.acc_y.assign(n, 0.0);
     pairs_.acc_t.assign(rot ? n : 0, 0.0);
-    pairs_.late.assign(n, 0);
     pairs_.late_rows.clear();
     pairs_.late_start.assign(1, 0);
     pairs_.late_pair.clear();
@@ -428,7 +427,6 @@ void Simulation::rebuild() {
         std::vector<std::uint32_t> slot(n, 0);
         for (std::size_t r = 0; r < n; ++r)
             if (incoming[r + 1] > 0) {
-                pairs_.late[r] = 1;
                 slot[r] = pairs_.late_start.back();
                 pairs_.late_rows.push_back(static_cast<std::uint32_t>(r));
                 pairs_.late_start.push_back(pairs_.late_start.back() + incoming[r + 1]);
@@ -493,6 +491,9 @@ void Simulation::rebuild() {
     }
     walls_.xs.assign(walls_.segment.size(), 0.0);
     walls_.side.assign(walls_.segment.size(), 0);
+    walls_.rows.clear();
+    for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
+        if (walls_.start[i + 1] > walls_.start[i]) walls_.rows.push_back(static_cast<std::uint32_t>(i));
 
     // 7. Carry contact history over to the new lists.
     if (!old_pairs.empty())

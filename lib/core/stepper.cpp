@@ -123,6 +123,79 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         }
     }
 
+    // Step 4 of a block for the rows [from, to), none of them late: viscous damping and gravity,
+    // then the end of the step (see pass). Its own function with __restrict arrays, so that the
+    // loop vectorises.
+    template <bool Drift>
+    static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double dt_incr, double kick,
+                           double dt, double &d2max, double &escaped) {
+        ParticleStore &p = s.p_;
+        PairList &pl = s.pairs_;
+        double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
+        const double *__restrict im = p.inv_mass.data(), *__restrict mass = p.mass.data();
+        const double *__restrict xb = p.x_built.data(), *__restrict yb = p.y_built.data();
+        double *__restrict omega = p.omega.data(), *__restrict angle = p.angle.data();
+        double *__restrict torque = p.torque.data();
+        const double *__restrict inv_inertia = p.inv_inertia.data();
+        double *__restrict disc_diss = p.dissipated.data();
+        double *__restrict acc_x = pl.acc_x.data(), *__restrict acc_y = pl.acc_y.data();
+        double *__restrict acc_t = pl.acc_t.data();
+        const double gx = s.opt_.gravity[0], gy = s.opt_.gravity[1], nu = s.opt_.viscous_damping;
+        const double h = 0.5 * dt_incr, hd = 0.5 * dt;
+        const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
+        const double xmax = s.opt_.domain_max[0], ymax = s.opt_.domain_max[1];
+        double d2m = d2max, esc = escaped;
+#pragma omp simd reduction(max : d2m) reduction(min : esc)
+        for (std::uint32_t i = from; i < to; ++i) {
+            double fx = acc_x[i], fy = acc_y[i];
+            acc_x[i] = 0.0;
+            acc_y[i] = 0.0;
+            const double imi = im[i];
+            if constexpr (E::viscous) {
+                const double pvx = vx[i] + h * f_x[i] * imi, pvy = vy[i] + h * f_y[i] * imi;
+                fx += viscous_damping::force(nu, pvx);
+                fy += viscous_damping::force(nu, pvy);
+                if constexpr (E::energy) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
+            }
+            fx += mass[i] * gx;
+            fy += mass[i] * gy;
+            f_x[i] = fx;
+            f_y[i] = fy;
+            const double ax = fx * imi, ay = fy * imi;
+            double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
+            if constexpr (E::rotation) {
+                const double tq = acc_t[i];
+                acc_t[i] = 0.0;
+                torque[i] = tq;
+                omega[i] += kick * tq * inv_inertia[i];
+                if constexpr (Drift) {
+                    omega[i] += hd * tq * inv_inertia[i];
+                    angle[i] += dt * omega[i];
+                }
+            }
+            if constexpr (Drift) {
+                vxi += hd * ax;
+                vyi += hd * ay;
+                const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
+                x[i] = xi;
+                y[i] = yi;
+                const double ddx = xi - xb[i], ddy = yi - yb[i];
+                double d2 = ddx * ddx + ddy * ddy;
+                // NaN fails every comparison and so counts as outside.
+                const bool inside = (xi >= xmin) & (xi <= xmax) & (yi >= ymin) & (yi <= ymax);
+                d2 = inside ? d2 : -1.0;
+                d2m = d2 > d2m ? d2 : d2m;
+                esc = d2 < esc ? d2 : esc;
+            }
+            vx[i] = vxi;
+            vy[i] = vyi;
+        }
+        d2max = d2m;
+        escaped = esc;
+    }
+
     template <bool Drift>
     static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
         ParticleStore &p = s.p_;
@@ -159,11 +232,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double *__restrict acc_t = pl.acc_t.data();
         const double *__restrict efx = pl.fx.data(), *__restrict efy = pl.fy.data();
         const double *__restrict eti = pl.ti.data(), *__restrict etj = pl.tj.data(), *__restrict epd = pl.dissipated.data();
-        const std::uint8_t *__restrict late = pl.late.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data();
 
         const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wseg = wl.segment.data();
+        const std::uint32_t *wall_rows = wl.rows.data(), *wall_rows_end = wall_rows + wl.rows.size();
         double *__restrict wxs = wl.xs.data();
         std::int8_t *__restrict wside = wl.side.data();
 
@@ -207,27 +280,34 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             return d2;
         };
 
+        // Viscous damping (on the predicted end-of-step velocity, see top) and gravity.
+        auto body_forces = [=](std::size_t i, double &fx, double &fy) {
+            if constexpr (E::viscous) {
+                const double pvx = vx[i] + h * f_x[i] * im[i], pvy = vy[i] + h * f_y[i] * im[i];
+                fx += viscous_damping::force(nu, pvx);
+                fy += viscous_damping::force(nu, pvy);
+                if constexpr (E::energy) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
+            }
+            fx += mass[i] * gx;
+            fy += mass[i] * gy;
+        };
+
         double d2max = 0.0;
         int out = 0;
 #pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
         {
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
-                double d2m = 0.0, escaped = 0.0;
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
                 const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
+                // 1. Every pair force of the block (vectorised).
                 if (nmat == 1) pair_block<true>(s, start[r0], start[r1], dt_incr);
                 else pair_block<false>(s, start[r0], start[r1], dt_incr);
+                // 2. Each row's sum of its pair forces, added to the reactions its earlier rows left
+                //    in acc; the reaction on a later row of the block goes into that row's acc.
                 for (std::uint32_t i = r0; i < r1; ++i) {
-                    // Reactions from earlier rows of this block.
                     double fx = acc_x[i], fy = acc_y[i], tq = 0.0, diss = 0.0;
-                    acc_x[i] = 0.0;
-                    acc_y[i] = 0.0;
-                    if constexpr (E::rotation) { tq = acc_t[i]; acc_t[i] = 0.0; }
-                    const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], imi = im[i];
-                    const ContactParams *cp_row = table + static_cast<std::ptrdiff_t>(mat[i]) * nmat;
-                    double wi = 0.0;  // rotation: omega of i for the wall contacts
-                    if constexpr (E::rotation) wi = omega[i];
+                    if constexpr (E::rotation) tq = acc_t[i];
                     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
                         const double pfx = efx[k], pfy = efy[k];
                         fx += pfx;
@@ -241,10 +321,21 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                             if constexpr (E::rotation) acc_t[j] += etj[k];
                         }
                     }
-
+                    acc_x[i] = fx;
+                    acc_y[i] = fy;
+                    if constexpr (E::rotation) acc_t[i] = tq;
+                    if constexpr (E::energy) disc_diss[i] += diss;
+                }
+                // 3. Disc-segment contacts of the block's rows that have wall candidates.
+                for (const std::uint32_t *wr = std::lower_bound(wall_rows, wall_rows_end, r0);
+                     wr != wall_rows_end && *wr < r1; ++wr) {
+                    const std::uint32_t i = *wr;
+                    const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], imi = im[i];
                     const double m = mass[i];
+                    const ContactParams &cp = table[static_cast<std::ptrdiff_t>(mat[i]) * nmat + mat[i]];
                     // Predicted end-of-step velocity for the velocity-dependent forces (see top).
                     const double pvx = vxi + h * f_x[i] * imi, pvy = vyi + h * f_y[i] * imi;
+                    double fx = 0.0, fy = 0.0, tq = 0.0, diss = 0.0;
                     for (std::uint32_t w = wstart[i]; w < wstart[i + 1]; ++w) {
                         const std::uint32_t sgi = wseg[w];
                         WallGeometry g;
@@ -255,7 +346,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                         wside[w] = g.side;
                         const Body &bd = bodies[sg.body[sgi]];
-                        const ContactParams &cp = cp_row[mat[i]];
                         double wvx = 0.0, wvy = 0.0;
                         if constexpr (E::motion) {
                             wvx = bd.vx - bd.omega * (g.cy - bd.pivot_y);
@@ -271,30 +361,33 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                         const double tx = -g.ny, ty = g.nx;
                         double vt = dvx * tx + dvy * ty;
-                        if constexpr (E::rotation) vt -= g.arm * wi;
+                        if constexpr (E::rotation) vt -= g.arm * omega[i];
                         const auto t = tangential_spring::update(wxs[w], vt * dt_incr, cp.ks, bd.friction, fn);
                         fx += fn * g.nx - t.force * tx;
                         fy += fn * g.ny - t.force * ty;
                         if constexpr (E::rotation) tq += g.arm * t.force;
                         if constexpr (E::energy) diss += t.slip_work;
                     }
-                    if constexpr (E::viscous) {
-                        fx += viscous_damping::force(nu, pvx);
-                        fy += viscous_damping::force(nu, pvy);
-                        if constexpr (E::energy) diss += nu * (pvx * pvx + pvy * pvy) * dt_incr;
-                    }
-                    fx += m * gx;
-                    fy += m * gy;
+                    acc_x[i] += fx;
+                    acc_y[i] += fy;
+                    if constexpr (E::rotation) acc_t[i] += tq;
                     if constexpr (E::energy) disc_diss[i] += diss;
-                    if (late[i]) {  // a pair from an earlier block acts on i: finished below
-                        acc_x[i] = fx;
-                        acc_y[i] = fy;
-                        if constexpr (E::rotation) acc_t[i] = tq;
-                    } else {
-                        const double d2 = finish(i, fx, fy, tq);
-                        d2m = d2 > d2m ? d2 : d2m;
-                        escaped = d2 < escaped ? d2 : escaped;
-                    }
+                }
+                // 4. Body forces and the end of the step, vectorised over runs of rows between the
+                //    late rows; a late row keeps its force in acc until every block is done.
+                double d2m = 0.0, escaped = 0.0;
+                std::uint32_t from = r0;
+                const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0);
+                for (;;) {
+                    const std::uint32_t to = lr != late_rows + nlate && *lr < r1 ? *lr : r1;
+                    finish_run<Drift>(s, from, to, dt_incr, kick, dt, d2m, escaped);
+                    if (to == r1) break;
+                    double fx = acc_x[to], fy = acc_y[to];
+                    body_forces(to, fx, fy);
+                    acc_x[to] = fx;
+                    acc_y[to] = fy;
+                    from = to + 1;
+                    ++lr;
                 }
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;

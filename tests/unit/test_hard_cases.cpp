@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -182,7 +183,13 @@ TEST(HardCases, FrictionlessSeventeenDegreeBase) {
             const double x = 60 + 5.0 * col;
             add_disc(s, x, -x * std::tan(a) + 3.0 + 5.0 * row, ur(rng));
         }
-    s.advance(50.0);  // kinetic energy 9e6 J/m at 10 s, 6e-3 J/m at 50 s
+    // When the last rearrangement ends is chaotic: runs that differ only in the rounding of the
+    // force sums (summation order, or how the 50 s are cut into advance calls) came to rest
+    // (kinetic energy < 1 J/m) between 40 and 120 s. So the run goes on in 10 s steps until it
+    // rests, within 200 s.
+    double t = 0.0;
+    for (; t < 200.0 && (t < 40.0 || s.diagnostics().kinetic >= 1.0); t += 10.0) s.advance(10.0);
+    std::printf("at rest (kinetic energy < 1 J/m) after %.0f s\n", t);
     const ParticleStore &p = s.particles();
     EXPECT_EQ(s.disc_count(), 2000u);
     EXPECT_EQ(s.lost_count(), 0u);
