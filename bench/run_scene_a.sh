@@ -205,8 +205,19 @@ CG_LINE=""
 CG_PROFILE=""
 if [ "$CALLGRIND" = 1 ]; then
     command -v valgrind >/dev/null || die "--callgrind: valgrind not found"
+    # Valgrind 3.19 does not decode AVX-512, which -march=native emits on this machine: count a
+    # build for x86-64-v3 (AVX2, FMA) instead, in its own directory.
+    CGBUILD=${SEDEM_CALLGRIND_BUILD_DIR:-$ROOT/build-callgrind}
+    if [ ! -f "$CGBUILD/CMakeCache.txt" ]; then
+        log "configuring $CGBUILD (x86-64-v3, for valgrind)"
+        cmake -S "$ROOT" -B "$CGBUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSEDEM_NATIVE=OFF \
+            -DCMAKE_C_FLAGS=-march=x86-64-v3 -DCMAKE_CXX_FLAGS=-march=x86-64-v3 -DSEDEM_BUILD_TESTS=OFF \
+            -DSEDEM_BUILD_EXAMPLES=OFF -DSEDEM_BUILD_PYTHON=OFF -DSEDEM_BUILD_FORTRAN=OFF >&2
+    fi
+    cmake --build "$CGBUILD" --target bench_scene_a -j 2 >&2 || die "callgrind build failed"
+    CGBIN=$CGBUILD/bench/bench_scene_a
     cgout=$LOGS/callgrind.out
-    if "$BIN" --help | grep -q '^callgrind client requests: yes'; then
+    if "$CGBIN" --help | grep -q '^callgrind client requests: yes'; then
         # Warm-up runs uninstrumented (~5x slower than native); only the timed steps are counted.
         cgmode=(--instr-atstart=no)
     else
@@ -216,7 +227,7 @@ if [ "$CALLGRIND" = 1 ]; then
     fi
     log "callgrind: sedem 1 thread, $CG_WARMUP warm-up + $CG_STEPS counted steps (${cgmode[*]}; slow)"
     valgrind --tool=callgrind --callgrind-out-file="$cgout" "${cgmode[@]}" \
-        "$BIN" --dump "$DUMP" --steps "$CG_STEPS" --warmup "$CG_WARMUP" --threads 1 \
+        "$CGBIN" --dump "$DUMP" --steps "$CG_STEPS" --warmup "$CG_WARMUP" --threads 1 \
         --wall-left "$WALL_L" --wall-right "$WALL_R" >"$LOGS/callgrind.stdout" 2>"$LOGS/callgrind.stderr" \
         || { tail -20 "$LOGS/callgrind.stderr" >&2; die "callgrind run failed"; }
     ir=$(sed -n 's/^==[0-9]*== Collected : *\([0-9]*\).*/\1/p' "$LOGS/callgrind.stderr" | tail -1)

@@ -70,6 +70,9 @@
 #define WALL_XL (-40.0)           /* default side walls standing in for LAMMPS's periodic x */
 #define WALL_XR 8040.0
 #define WALL_TOP 4000.0           /* top of the side walls (pile is ~1200 m high) */
+/* The packed layer of --layer: Scene A's depth (~1250 m) at its mean disc size. */
+#define LAYER_R 10.0              /* m */
+#define LAYER_ROWS 62
 
 static sedem_sim *g_sim = NULL;
 
@@ -85,10 +88,12 @@ static sedem_sim *g_sim = NULL;
 
 static void usage(FILE *f) {
     fprintf(f,
-            "usage: bench_scene_a --dump PATH [--steps N] [--warmup N] [--threads T]\n"
+            "usage: bench_scene_a (--dump PATH | --layer N) [--steps N] [--warmup N] [--threads T]\n"
             "                     [--wall-left X] [--wall-right X] [--at-rest] [--rotation]\n"
             "                     [--write-state PATH]\n"
             "  --dump PATH    LAMMPS write_dump custom file with columns x y radius [id mass vx vy]\n"
+            "  --layer N      instead of a dump: a packed layer of N discs (r %g m, %d rows, triangular\n"
+            "                 lattice pre-compressed by its own weight, Scene A's material), for the N sweep\n"
             "  --steps N      timed steps (default 10000)\n"
             "  --warmup N     untimed steps before timing (default 500, as in.bench2d)\n"
             "  --threads T    sedem OpenMP threads (default 1; 0 = OpenMP default)\n"
@@ -97,10 +102,12 @@ static void usage(FILE *f) {
             "                 (default -40 and 8040)\n"
             "  --at-rest      ignore vx vy columns of the dump (start from rest)\n"
             "  --rotation     discs rotate (SEDEM_EFFECT_ROTATION), as LAMMPS's nve/sphere does\n"
+            "  --perturb      move the first disc by one unit in the last place of x: the size of a\n"
+            "                 rounding-level difference, to compare two builds' trajectories against\n"
             "  --write-state PATH\n"
             "                 after the timed steps, write the state as a LAMMPS dump that --dump reads\n"
             "                 (ascending id, %%.17g): compares builds, or skips a later warm-up\n"
-            "callgrind client requests: %s\n", SCENE_A_CALLGRIND ? "yes" : "no");
+            "callgrind client requests: %s\n", LAYER_R, LAYER_ROWS, SCENE_A_CALLGRIND ? "yes" : "no");
 }
 
 static int parse_u64(const char *s, uint64_t *out) {
@@ -263,21 +270,66 @@ static int write_state(sedem_sim *sim, const char *path) {
     return ok;
 }
 
+/* A packed layer: a triangular lattice of equal discs (horizontal spacing 2r), LAYER_ROWS rows,
+ * rows alternately of C and C-1 discs so that every disc of a short row rests on two below. Each
+ * row is placed at the overlap its contacts carry at rest (a disc in row k from the top bears
+ * about k disc weights, shared by two contacts at 60 degrees: F = k m g / sqrt 3, overlap F/Kn),
+ * so the layer starts near equilibrium and no disc moves far enough to need a rebuild. Returns the
+ * wall positions (touching the row ends) and the layer's width. */
+static int make_layer(size_t n, dump_t *d, double *wall_l, double *wall_r, double *width) {
+    const double r = LAYER_R, a = 2.0 * r, m = DENSITY * SCENE_A_PI * r * r, g = 9.81;
+    const size_t rows = n < 2 * LAYER_ROWS ? 2 : LAYER_ROWS;
+    /* rows/2 long rows of C and rows/2 short rows of C-1: n = rows*C - rows/2 */
+    const size_t cols = (n + rows / 2 + rows - 1) / rows;
+    memset(d, 0, sizeof *d);
+    d->n = n;
+    d->xy = malloc(2 * n * sizeof *d->xy);
+    d->vxy = calloc(2 * n, sizeof *d->vxy);
+    d->r = malloc(n * sizeof *d->r);
+    d->mass = malloc(n * sizeof *d->mass);
+    d->id = malloc(n * sizeof *d->id);
+    if (!d->xy || !d->vxy || !d->r || !d->mass || !d->id) { fprintf(stderr, "scene_a: out of memory\n"); return 0; }
+    size_t k = 0;
+    double y = r - (double)rows * m * g / KN; /* bottom row on the floor, carrying the whole column */
+    for (size_t row = 0; row < rows && k < n; ++row) {
+        const int short_row = row % 2 == 1;
+        const size_t c = short_row ? cols - 1 : cols;
+        for (size_t q = 0; q < c && k < n; ++q, ++k) {
+            d->xy[2 * k] = (double)q * a + (short_row ? r : 0.0);
+            d->xy[2 * k + 1] = y;
+            d->r[k] = r;
+            d->mass[k] = m;
+            d->id[k] = (long long)k + 1;
+        }
+        const double above = (double)(rows - row - 1); /* rows resting on this one */
+        const double dist = a - above * m * g / (sqrt(3.0) * KN);
+        y += sqrt(dist * dist - r * r);
+    }
+    if (k != n) { fprintf(stderr, "scene_a: layer of %zu discs does not fit %zu rows\n", n, rows); return 0; }
+    *wall_l = -r;
+    *wall_r = (double)(cols - 1) * a + r;
+    *width = *wall_r - *wall_l;
+    return 1;
+}
+
 int main(int argc, char **argv) {
     const char *dump_path = NULL;
     uint64_t steps = 10000, warmup = 500, threads64 = 1;
     double wall_l = WALL_XL, wall_r = WALL_XR;
-    int use_v = 1, rotation = 0;
+    int use_v = 1, rotation = 0, perturb = 0;
     const char *state_path = NULL;
+    uint64_t layer_n = 0;
     for (int a = 1; a < argc; ++a) {
         const char *o = argv[a];
         const char *v = a + 1 < argc ? argv[a + 1] : NULL;
         if (!strcmp(o, "-h") || !strcmp(o, "--help")) { usage(stdout); return 0; }
         if (!strcmp(o, "--at-rest")) { use_v = 0; continue; }
         if (!strcmp(o, "--rotation")) { rotation = 1; continue; }
+        if (!strcmp(o, "--perturb")) { perturb = 1; continue; }
         if (!v) { fprintf(stderr, "scene_a: %s needs a value\n", o); usage(stderr); return 2; }
         if (!strcmp(o, "--dump")) dump_path = v;
         else if (!strcmp(o, "--write-state")) state_path = v;
+        else if (!strcmp(o, "--layer")) { if (!parse_u64(v, &layer_n) || layer_n < 4) goto bad; }
         else if (!strcmp(o, "--steps")) { if (!parse_u64(v, &steps)) goto bad; }
         else if (!strcmp(o, "--warmup")) { if (!parse_u64(v, &warmup)) goto bad; }
         else if (!strcmp(o, "--threads")) { if (!parse_u64(v, &threads64) || threads64 > 1024) goto bad; }
@@ -290,11 +342,23 @@ int main(int argc, char **argv) {
         fprintf(stderr, "scene_a: bad value '%s' for %s\n", v, o);
         return 2;
     }
-    if (!dump_path) { usage(stderr); return 2; }
+    if (!dump_path == !layer_n) { usage(stderr); return 2; }
     if (steps == 0) { fprintf(stderr, "scene_a: --steps must be > 0\n"); return 2; }
 
     dump_t d;
-    if (!read_dump(dump_path, &d)) return 1;
+    double floor_x0 = FLOOR_X0, floor_x1 = FLOOR_X1, dom_x0 = -1000.0, dom_x1 = 9000.0, r_min = RMIN;
+    char source[64];
+    if (layer_n) {
+        double width;
+        if (!make_layer((size_t)layer_n, &d, &wall_l, &wall_r, &width)) return 1;
+        floor_x0 = wall_l - 100.0; floor_x1 = wall_r + 100.0;
+        dom_x0 = wall_l - 1000.0; dom_x1 = wall_r + 1000.0;
+        r_min = LAYER_R;
+        snprintf(source, sizeof source, "a packed layer");
+        dump_path = source;
+    } else if (!read_dump(dump_path, &d)) {
+        return 1;
+    }
 
     /* Sanity: sedem's mass (density * pi * r^2) must be LAMMPS's (density/disc). */
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY, rmin = INFINITY, rmax = 0;
@@ -326,8 +390,8 @@ int main(int argc, char **argv) {
     sedem_options_init(&opt);
     opt.effects = SEDEM_EFFECT_VISCOUS_DAMPING | (rotation ? SEDEM_EFFECT_ROTATION : 0u);
     opt.threads = (int)threads64;
-    opt.domain_min[0] = -1000.0; opt.domain_min[1] = -1000.0;
-    opt.domain_max[0] = 9000.0;  opt.domain_max[1] = 5000.0;
+    opt.domain_min[0] = dom_x0; opt.domain_min[1] = -1000.0;
+    opt.domain_max[0] = dom_x1; opt.domain_max[1] = 5000.0;
     opt.gravity[0] = 0.0; opt.gravity[1] = -9.81;
     opt.viscous_damping = GVIS;
     opt.neighbour_skin = SKIN;
@@ -350,7 +414,7 @@ int main(int argc, char **argv) {
     /* Floor (fix wall/gran yplane 0) and the two side walls, all frictional (mu 0.5). */
     int32_t floor_body, walls_body;
     CHECK(sedem_add_body(sim, MU, &floor_body));
-    const double floor_xy[] = {FLOOR_X0, 0.0, FLOOR_X1, 0.0};
+    const double floor_xy[] = {floor_x0, 0.0, floor_x1, 0.0};
     CHECK(sedem_add_polyline(sim, floor_body, floor_xy, 2, 0, NULL));
     CHECK(sedem_add_body(sim, MU, &walls_body));
     const double left_xy[] = {wall_l, 0.0, wall_l, WALL_TOP};
@@ -361,9 +425,10 @@ int main(int argc, char **argv) {
     int32_t *mats = malloc(d.n * sizeof *mats);
     if (!mats) { fprintf(stderr, "scene_a: out of memory\n"); return 1; }
     for (size_t k = 0; k < d.n; ++k) mats[k] = mid;
+    if (perturb && d.n > 0) d.xy[0] = nextafter(d.xy[0], INFINITY);
     CHECK(sedem_add_discs(sim, d.n, d.xy, d.r, mats, use_v && d.has_v ? d.vxy : NULL, NULL));
 
-    const double m_min = DENSITY * SCENE_A_PI * RMIN * RMIN;
+    const double m_min = DENSITY * SCENE_A_PI * r_min * r_min;
     const double dt = 0.1 * sqrt(m_min / KN);
     CHECK(sedem_set_time_step(sim, dt));
 
@@ -374,7 +439,7 @@ int main(int argc, char **argv) {
             "SEDEM_BENCH_NOTE   frictional side walls at x = %g and %g m\n"
             "SEDEM_BENCH_NOTE difference from LAMMPS: no contact history is carried over, velocities %s, and discs %s\n"
             "SEDEM_BENCH_NOTE   the pile re-settles during the warm-up\n",
-            sedem_version_string(), dump_path, d.n, rmin, rmax, xmin, xmax, ymin, ymax, dt, m_min, RMIN,
+            sedem_version_string(), dump_path, d.n, rmin, rmax, xmin, xmax, ymin, ymax, dt, m_min, r_min,
             wall_l, wall_r, use_v && d.has_v ? "from the dump" : "zero (start at rest)",
             rotation ? "rotate (as LAMMPS nve/sphere);" : "do not rotate (the paper's elements; LAMMPS's do);");
 
@@ -397,13 +462,14 @@ int main(int argc, char **argv) {
     printf("SEDEM_BENCH threads=%d rotation=%d discs=%zu steps=%llu warmup=%llu seconds=%.6f ns_per_particle_step=%.3f "
            "contacts_per_disc=%.4f contacts_per_disc_after_warmup=%.4f contacts=%llu boundary_contacts=%llu "
            "coordination=%.4f rebuilds=%llu rebuilds_total=%llu max_overlap_ratio=%.4g kinetic_energy=%.6g "
-           "lost=%llu dt=%.6g walls=%g,%g\n",
+           "lost=%llu dt=%.6g walls=%g,%g memory_bytes=%zu bytes_per_disc=%.1f\n",
            (int)threads64, rotation, d.n, (unsigned long long)steps, (unsigned long long)warmup, seconds,
            1e9 * seconds / (nd * (double)steps), 2.0 * (double)dg.contact_count / nd, cpd_warm,
            (unsigned long long)dg.contact_count, (unsigned long long)dg.boundary_contact_count,
            (2.0 * (double)dg.contact_count + (double)dg.boundary_contact_count) / nd,
            (unsigned long long)(dg.neighbour_rebuilds - rebuilds0), (unsigned long long)dg.neighbour_rebuilds,
-           dg.max_overlap_ratio, dg.kinetic_energy, (unsigned long long)lost, dt, wall_l, wall_r);
+           dg.max_overlap_ratio, dg.kinetic_energy, (unsigned long long)lost, dt, wall_l, wall_r, dg.memory_bytes,
+           (double)dg.memory_bytes / nd);
     if (count != d.n) fprintf(stderr, "scene_a: warning: %zu of %zu discs left\n", count, d.n);
     if (state_path && !write_state(sim, state_path)) return 1;
 
