@@ -1,22 +1,25 @@
 // The stepping loop: velocity Verlet, compiled once per effect combination.
 //
-// One pass over the discs per step. For each disc row i, in order:
-//   pair forces   of i's half-list pairs (j > i): normal spring [+ dashpot], Coulomb-capped
-//                 tangential spring; the force on i is summed in registers and the reaction on j
-//                 is scattered (Newton's third law, each pair computed once)
-//   disc forces   disc-segment contacts, gravity [+ viscous damping]
-//   finish        end-of-step kick v += dt/2 F/m, then the next step's kick and drift
-//                 v += dt/2 F/m, x += dt v  [+ rotation]
-// The loop between passes moves the bodies and rebuilds the neighbour list when the displacement
-// since the last build may close the skin.
+// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (a thread takes
+// whole blocks). For each block:
+//   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
+//                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
+//                    [+ torques, dissipation]; written with the pair
+//   2. row sums      each row adds its pairs' forces to the reactions (Newton's third law) that
+//                    earlier rows of the block left in its accumulator, and leaves its own
+//                    reactions in the accumulators of later rows of the block
+//   3. wall contacts of the rows that have disc-segment candidates
+//   4. end of step   gravity [+ viscous damping], the closing half-kick v += dt/2 F/m, then the next
+//                    step's half-kick and drift v += dt/2 F/m, x += dt v [+ rotation]; vectorised
+// Between passes the bodies move and the neighbour list is rebuilt when the displacement since the
+// last build may close the skin.
 //
-// Why finishing row i in place is safe: after row i, nothing in its block reads row i again (rows
-// only read partners j > i), and a row that a pair from an earlier block acts on is "late": its
-// forces are completed, and it is finished, after every block is done. Blocks are fixed runs of
-// PairList::block_rows rows, independent of the thread count, and each block is swept in row
-// order, so every disc's force is summed in the same order for any number of threads and the
-// result is bitwise identical. Within a block reactions go straight into the partner's
-// accumulator; a pair into a later block stores its force with the pair instead.
+// Why finishing a row in place is safe: nothing in its block reads the row after step 1 (rows only
+// read partners j > i, and all of the block's pair forces are computed first), and a row that a
+// pair from an earlier block acts on is "late": its force is completed, and it is finished, after
+// every block is done, from the pair forces stored with those pairs. Blocks do not depend on the
+// thread count and each is swept in order, so every disc's force is summed in the same order for
+// any number of threads and the result is bitwise identical.
 //
 // Velocity-dependent forces (dashpot, viscous damping) use the predicted end-of-step velocity
 // v(t+dt/2) + dt/2 F(t)/m, which keeps them second order (the bare half-step velocity lags by
