@@ -317,24 +317,36 @@ void Simulation::rebuild() {
     for (double r : p_.radius) { rmax = std::max(rmax, r); rsum += r; }
     if (skin_ <= 0.0 && n > 0) skin_ = 0.2 * 2.0 * rsum / static_cast<double>(n);
     const double cutoff = 2.0 * rmax + skin_;
-    const double Lx = xmax - xmin, Ly = ymax - ymin;
+    // The grid covers the discs' bounding box, not the whole domain box: a deposit that fills a
+    // small part of a large domain keeps cells of the cutoff size (a grid over the domain would
+    // have to coarsen to stay within max_cells, and each disc would test thousands of others).
+    double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;
+    if (n > 0) {
+        lo_x = hi_x = p_.x[0];
+        lo_y = hi_y = p_.y[0];
+        for (std::size_t i = 1; i < n; ++i) {
+            lo_x = std::min(lo_x, p_.x[i]); hi_x = std::max(hi_x, p_.x[i]);
+            lo_y = std::min(lo_y, p_.y[i]); hi_y = std::max(hi_y, p_.y[i]);
+        }
+    }
+    const double Lx = std::max(hi_x - lo_x, cutoff), Ly = std::max(hi_y - lo_y, cutoff);
     const std::size_t max_cells = std::max<std::size_t>(4096, 4 * n);
     auto cells_along = [&](double L) {  // floor(L / cutoff), at least 1, computed without overflow
         const double c = cutoff > 0.0 ? L / cutoff : 1.0;
         return c >= static_cast<double>(max_cells) ? max_cells : std::max<std::size_t>(1, static_cast<std::size_t>(c));
     };
     std::size_t nx = cells_along(Lx), ny = cells_along(Ly);
-    while (nx * ny > max_cells) {  // a huge box with few discs: coarser cells, still >= cutoff
+    while (nx * ny > max_cells) {  // discs spread thinly over a large box: coarser cells, still >= cutoff
         nx = std::max<std::size_t>(1, nx / 2);
         ny = std::max<std::size_t>(1, ny / 2);
     }
     const double wx = Lx / static_cast<double>(nx), wy = Ly / static_cast<double>(ny);
     auto cell_x = [&](double x) {
-        long c = static_cast<long>(std::floor((x - xmin) / wx));
+        long c = static_cast<long>(std::floor((x - lo_x) / wx));
         return static_cast<std::size_t>(std::clamp<long>(c, 0, static_cast<long>(nx) - 1));
     };
     auto cell_y = [&](double y) {
-        long c = static_cast<long>(std::floor((y - ymin) / wy));
+        long c = static_cast<long>(std::floor((y - lo_y) / wy));
         return static_cast<std::size_t>(std::clamp<long>(c, 0, static_cast<long>(ny) - 1));
     };
     const std::size_t ncell = nx * ny;
@@ -342,15 +354,7 @@ void Simulation::rebuild() {
     // 4. Cache order: counting sort of rows by cell, stable. Cells run along the short side of the
     //    discs' extent first, so a run of rows (a block of the force pass) is a slab across the
     //    deposit and few pairs cross from one block into the next.
-    bool along_x = true;  // major index: x (cells of one column are consecutive)
-    if (n > 0) {
-        double lo_x = p_.x[0], hi_x = p_.x[0], lo_y = p_.y[0], hi_y = p_.y[0];
-        for (std::size_t i = 1; i < n; ++i) {
-            lo_x = std::min(lo_x, p_.x[i]); hi_x = std::max(hi_x, p_.x[i]);
-            lo_y = std::min(lo_y, p_.y[i]); hi_y = std::max(hi_y, p_.y[i]);
-        }
-        along_x = hi_x - lo_x >= hi_y - lo_y;
-    }
+    const bool along_x = hi_x - lo_x >= hi_y - lo_y;  // major index: x (a column's cells are consecutive)
     auto cell_key = [&](std::size_t gx, std::size_t gy) { return along_x ? gx * ny + gy : gy * nx + gx; };
     std::vector<std::uint32_t> cell_start(ncell + 1, 0);
     {
@@ -448,7 +452,7 @@ void Simulation::rebuild() {
         for (std::size_t s = 0; s < nseg; ++s) {
             const double lx = std::min(segments_.ax[s], segments_.bx[s]) - grow, hx = std::max(segments_.ax[s], segments_.bx[s]) + grow;
             const double ly = std::min(segments_.ay[s], segments_.by[s]) - grow, hy = std::max(segments_.ay[s], segments_.by[s]) + grow;
-            if (hx < xmin || lx > xmax || hy < ymin || ly > ymax) continue;
+            if (hx < lo_x || lx > lo_x + Lx || hy < lo_y || ly > lo_y + Ly) continue;  // beyond every disc
             for (std::size_t gy = cell_y(ly); gy <= cell_y(hy); ++gy)
                 for (std::size_t gx = cell_x(lx); gx <= cell_x(hx); ++gx)
                     binned.push_back({static_cast<std::uint32_t>(gy * nx + gx), static_cast<std::uint32_t>(s)});

@@ -1,0 +1,115 @@
+// The block layout of the force pass (lib/core/stepper.cpp): pair forces computed per block, the
+// reactions scattered within a block, and the "late" rows that pairs from an earlier block act on,
+// finished after every block. Checked against a brute-force sum over all pairs on a scene of three
+// blocks, on 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+#include "core/contacts.hpp"
+#include "helpers.hpp"
+
+using namespace sedem;
+using namespace sedem::test;
+
+namespace {
+struct Disc {
+    double x, y, r;
+};
+
+// Discs scattered in a 600 x 300 m box, overlapping their neighbours, a floor under them.
+std::vector<Disc> scattered(std::size_t n) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> ux(0.0, 600.0), uy(0.5, 300.0), ur(2.0, 3.0);
+    std::vector<Disc> d(n);
+    for (auto &q : d) q = {ux(rng), uy(rng), ur(rng)};
+    return d;
+}
+
+// Discs on a jittered 5.4 m grid (100 x 60), nearly touching: they settle and pile up on the floor.
+std::vector<Disc> falling(std::size_t n) {
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> uj(-0.2, 0.2), ur(2.0, 2.6);
+    std::vector<Disc> d(n);
+    for (std::size_t k = 0; k < n; ++k) d[k] = {5.4 * (k % 100) + uj(rng), 3.0 + 5.4 * (k / 100) + uj(rng), ur(rng)};
+    return d;
+}
+}  // namespace
+
+// At the first evaluation every tangential spring is unstretched, so each disc's force is gravity
+// plus K_n times the overlap of every disc it overlaps (along the line of centres) plus the floor's
+// K_n (r - y). The pass must give exactly that sum for every disc, wherever the blocks cut, to
+// within rounding (1e-9 of the largest force).
+TEST(ForcePass, MatchesABruteForceSumAcrossBlocks) {
+    const std::size_t n = 6000;  // three blocks of 2,048 rows
+    ASSERT_GT(n, 2u * PairList::block_rows);
+    const std::vector<Disc> discs = scattered(n);
+    const double kn = 1e7, g = -9.81;
+    for (int threads : {1, 2}) {
+        SimulationOptions o = options(effect::viscous_damping, g);
+        o.threads = threads;
+        Simulation s(o);
+        s.add_material(material(kn, 0.3 * kn, 0.5));
+        const int floor = s.add_body(0.5);
+        add_segment(s, floor, -50, 0, 650, 0);
+        std::vector<std::uint64_t> ids;
+        for (const Disc &q : discs) ids.push_back(add_disc(s, q.x, q.y, q.r));
+        s.step(0);  // builds the lists and evaluates the forces of the starting state
+
+        std::vector<double> fx(n, 0.0), fy(n, 0.0);
+        for (std::size_t a = 0; a < n; ++a) {
+            fy[a] += disc_mass(discs[a].r) * g;
+            if (discs[a].y < discs[a].r) fy[a] += kn * (discs[a].r - discs[a].y);
+            for (std::size_t b = a + 1; b < n; ++b) {
+                const double dx = discs[b].x - discs[a].x, dy = discs[b].y - discs[a].y;
+                const double R = discs[a].r + discs[b].r, d2 = dx * dx + dy * dy;
+                if (d2 >= R * R) continue;
+                const double d = std::sqrt(d2), f = kn * (R - d);
+                fx[a] -= f * dx / d; fy[a] -= f * dy / d;
+                fx[b] += f * dx / d; fy[b] += f * dy / d;
+            }
+        }
+        double fmax = 0.0;
+        for (std::size_t a = 0; a < n; ++a) fmax = std::max(fmax, std::hypot(fx[a], fy[a]));
+        std::unordered_map<std::uint64_t, std::size_t> row;
+        const ParticleStore &p = s.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) row[p.id[i]] = i;
+        double worst = 0.0;
+        for (std::size_t a = 0; a < n; ++a) {
+            const std::size_t i = row.at(ids[a]);
+            worst = std::max(worst, std::hypot(p.fx[i] - fx[a], p.fy[i] - fy[a]));
+        }
+        EXPECT_LT(worst, 1e-9 * fmax) << threads << " thread(s), largest force " << fmax << " N/m";
+        EXPECT_GT(s.diagnostics().contacts, n);  // the scene really is packed
+    }
+}
+
+// The late rows are exercised only if pairs cross block boundaries; and stepping the same scene on
+// 1 and 2 threads gives bitwise the same state (friction, walls and rebuilds included).
+TEST(ForcePass, SameStateOnOneAndTwoThreadsWithCrossBlockPairs) {
+    const std::vector<Disc> discs = falling(6000);
+    std::vector<std::vector<double>> state;
+    for (int threads : {1, 2}) {
+        SimulationOptions o = options(effect::viscous_damping | effect::rotation, -9.81, 1e3);
+        o.threads = threads;
+        Simulation s(o);
+        s.add_material(material(1e8, 0.3e8, 0.5));
+        const int floor = s.add_body(0.5);
+        add_segment(s, floor, -50, 0, 650, 0);
+        for (const Disc &q : discs) add_disc(s, q.x, q.y, q.r);
+        s.step(3000);
+        EXPECT_GT(s.diagnostics().contacts, 3000u);
+        EXPECT_GT(s.diagnostics().rebuilds, 1u);
+        const ParticleStore &p = s.particles();
+        std::vector<double> v;
+        for (std::uint32_t i : s.id_order()) v.insert(v.end(), {p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i]});
+        state.push_back(v);
+    }
+    ASSERT_EQ(state[0].size(), state[1].size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < state[0].size(); ++k) differ += state[0][k] != state[1][k];
+    EXPECT_EQ(differ, 0u);
+}
