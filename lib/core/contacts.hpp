@@ -13,14 +13,15 @@ struct PairList {
     // finished in place and what makes a row "late".
     static constexpr std::uint32_t block_rows = 2048;
 
-    std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i then j
+    std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
     std::vector<double> xs;           // tangential spring history (m); 0 when apart
     // Each pair's force of the current pass (force on i from j, N/m), torques on i and j (N m/m,
     // rotation effect only) and dissipated work (J/m, energy effect only).
     std::vector<double> fx, fy, ti, tj, dissipated;
-    // Per row: sum of the reactions of earlier rows of its block during a pass (zero between
-    // passes); for late rows, the force without the cross-block pairs until they are added.
+    // Per row, during a pass: the force collected so far (reactions left by earlier rows of its
+    // block, then its own pairs and walls; for a late row, everything but its cross-block pairs
+    // until they are added). Zero between passes.
     std::vector<double> acc_x, acc_y, acc_t;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
     // cross-block pairs late_pair[late_start[m] .. late_start[m+1]).

@@ -47,10 +47,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         int out = 0;
     };
 
-    // One force evaluation of the current positions, then for every disc
-    //   v += kick F/m                         (the end of the current step)
-    //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
-    // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
     // Phase 1 of a block: the force of every pair k in [k0, k1), written with the pair (force on
     // i from j, torques on i and j, dissipation), from positions and velocities no row of the
     // block has changed yet. Branch-free so that it vectorises (gathers of the discs' state):
@@ -199,6 +195,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         escaped = esc;
     }
 
+    // One force evaluation of the current positions, then for every disc
+    //   v += kick F/m                         (the end of the current step)
+    //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
+    // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
     template <bool Drift>
     static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
         ParticleStore &p = s.p_;
