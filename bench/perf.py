@@ -5,7 +5,7 @@
     .venv/bin/python bench/perf.py --quick      # a few minutes, fewer steps and repetitions
 
 1. Scene A against LAMMPS (bench/run_scene_a.sh: sedem 1 and 2 threads, LAMMPS 1 and 2 ranks,
-   rotation on, instructions per particle-step under callgrind).
+   rotation on); its instructions per particle-step are counted in 2.
 2. Effects that are off cost nothing: Scene A's loop in the normal build (every effect compiled in,
    all but viscous damping off) against a build with only viscous damping compiled in
    (SEDEM_COMPILED_EFFECTS=4): callgrind instruction counts and interleaved timings.
@@ -161,16 +161,15 @@ def main():
     # ---- 1. Scene A against LAMMPS --------------------------------------------------------------
     if not a.skip_scene_a:
         steps = 2000 if a.quick else 10000
+        # No --callgrind here: under valgrind its 40,000-step warm-up from the LAMMPS packing takes
+        # over 18 minutes; section 2 counts Scene A's instructions from the sedem-settled pile.
         cmd = ["bash", os.path.join(ROOT, "bench", "run_scene_a.sh"), "-n", str(steps), "-r", str(reps),
-               "--callgrind", "--results-dir", logs]
-        if a.quick:
-            cmd += ["--callgrind-steps", "200"]
+               "--results-dir", logs]
         run(cmd, stdout=subprocess.DEVNULL)
         out = sorted(f for f in os.listdir(logs) if f.startswith("scene_a-"))[-1]
         raw = open(os.path.join(logs, out)).read().splitlines()
         lmp = {1: [], 2: []}
         sd = {(1, 0): [], (2, 0): [], (1, 1): []}
-        ir = None
         for l in raw:
             if l.startswith("LAMMPS_BENCH "):
                 f = fields(l)
@@ -178,8 +177,6 @@ def main():
             elif l.startswith("SEDEM_BENCH "):
                 f = fields(l)
                 sd[(int(f["threads"]), int(f["rotation"]))].append(float(f["ns_per_particle_step"]))
-            elif l.startswith("CALLGRIND_BENCH "):
-                ir = float(fields(l)["ir_per_particle_step"])
         emit()
         emit(f"1. Scene A: 20,000 settled discs, {steps} timed steps (bench/run_scene_a.sh; its report: {out})")
         emit(f"   {'configuration':34s} {'ns/p-s':>8s}  range")
@@ -203,9 +200,7 @@ def main():
             l2 = med(lmp[1]) / med(lmp[2]) if lmp[1] and lmp[2] else float("nan")
             emit(f"   sedem 2-thread speed-up: {s2:.2f}   (target >= 1.85; LAMMPS 2-rank: {l2:.2f})")
             rows.append(("scene_a", "sedem 2-thread speed-up", 2, 20000, s2, "ratio", ""))
-        if ir:
-            emit(f"   callgrind, sedem 1 thread: {ir:.1f} instructions per particle-step (x86-64-v3 build)")
-            rows.append(("scene_a", "sedem callgrind", 1, 20000, ir, "instructions/particle-step", "x86-64-v3"))
+        emit("   instructions per particle-step: section 2 (callgrind, from the sedem-settled pile)")
 
     # ---- 2. effects off cost nothing --------------------------------------------------------------
     if not a.skip_effects:
