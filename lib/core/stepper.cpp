@@ -209,24 +209,17 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
         const Material *mats = s.materials_.data();
-        const double gx = s.opt_.gravity[0], gy = s.opt_.gravity[1];
-        const double nu = s.opt_.viscous_damping;
-        const double h = 0.5 * dt_incr, hd = 0.5 * dt;
-        const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
-        const double xmax = s.opt_.domain_max[0], ymax = s.opt_.domain_max[1];
+        const double h = 0.5 * dt_incr;
 
         // Every array is distinct: __restrict lets the compiler keep values in registers across
         // the stores of the pass.
-        double *__restrict x = p.x.data(), *__restrict y = p.y.data();
-        double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
-        double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
+        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        const double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
         const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
         const double *__restrict mass = p.mass.data();
-        const double *__restrict xb = p.x_built.data(), *__restrict yb = p.y_built.data();
         const std::int32_t *__restrict mat = p.material.data();
-        double *__restrict omega = p.omega.data(), *__restrict angle = p.angle.data();
-        double *__restrict torque = p.torque.data();
-        const double *__restrict inv_inertia = p.inv_inertia.data();
+        const double *__restrict omega = p.omega.data();
         double *__restrict disc_diss = p.dissipated.data();
 
         const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
@@ -247,53 +240,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::int64_t B = PairList::block_rows;
         const std::int64_t nblocks = (n + B - 1) / B;
         const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
-
-        // The end of a disc's step once its force is complete; returns the squared displacement
-        // since the build, negative when the disc left the domain box (or is not finite). Captures
-        // by value so that no store of the pass can be taken to change a captured scalar.
-        auto finish = [=](std::size_t i, double fx, double fy, double tq) -> double {
-            f_x[i] = fx;
-            f_y[i] = fy;
-            const double imi = im[i];
-            const double ax = fx * imi, ay = fy * imi;
-            double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
-            if constexpr (E::rotation) {
-                torque[i] = tq;
-                omega[i] += kick * tq * inv_inertia[i];
-            }
-            double d2 = 0.0;
-            if constexpr (Drift) {
-                vxi += hd * ax;
-                vyi += hd * ay;
-                const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
-                x[i] = xi;
-                y[i] = yi;
-                if constexpr (E::rotation) {
-                    omega[i] += hd * tq * inv_inertia[i];
-                    angle[i] += dt * omega[i];
-                }
-                const double ddx = xi - xb[i], ddy = yi - yb[i];
-                d2 = ddx * ddx + ddy * ddy;
-                // NaN fails every comparison and so counts as outside.
-                const bool inside = (xi >= xmin) & (xi <= xmax) & (yi >= ymin) & (yi <= ymax);
-                d2 = inside ? d2 : -1.0;
-            }
-            vx[i] = vxi;
-            vy[i] = vyi;
-            return d2;
-        };
-
-        // Viscous damping (on the predicted end-of-step velocity, see top) and gravity.
-        auto body_forces = [=](std::size_t i, double &fx, double &fy) {
-            if constexpr (E::viscous) {
-                const double pvx = vx[i] + h * f_x[i] * im[i], pvy = vy[i] + h * f_y[i] * im[i];
-                fx += viscous_damping::force(nu, pvx);
-                fy += viscous_damping::force(nu, pvy);
-                if constexpr (E::energy) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
-            }
-            fx += mass[i] * gx;
-            fy += mass[i] * gy;
-        };
 
         double d2max = 0.0;
         int out = 0;
@@ -385,10 +331,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     const std::uint32_t to = lr != late_rows + nlate && *lr < r1 ? *lr : r1;
                     finish_run<Drift>(s, from, to, dt_incr, kick, dt, d2m, escaped);
                     if (to == r1) break;
-                    double fx = acc_x[to], fy = acc_y[to];
-                    body_forces(to, fx, fy);
-                    acc_x[to] = fx;
-                    acc_y[to] = fy;
                     from = to + 1;
                     ++lr;
                 }
@@ -396,23 +338,20 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 out |= escaped < 0.0;
             }
             // Late rows: add the forces of pairs from earlier blocks (stored with the pair, force on
-            // the pair's i, so minus here), in a fixed order.
+            // the pair's i, so minus here), in a fixed order, then finish them as step 4 does.
 #pragma omp for schedule(static)
             for (std::int64_t m = 0; m < nlate; ++m) {
                 const std::uint32_t i = late_rows[m];
-                double fx = acc_x[i], fy = acc_y[i], tq = 0.0;
-                acc_x[i] = 0.0;
-                acc_y[i] = 0.0;
-                if constexpr (E::rotation) { tq = acc_t[i]; acc_t[i] = 0.0; }
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
                     const std::uint32_t k = late_pair[e];
-                    fx -= efx[k];
-                    fy -= efy[k];
-                    if constexpr (E::rotation) tq += etj[k];
+                    acc_x[i] -= efx[k];
+                    acc_y[i] -= efy[k];
+                    if constexpr (E::rotation) acc_t[i] += etj[k];
                 }
-                const double d2 = finish(i, fx, fy, tq);
-                d2max = d2 > d2max ? d2 : d2max;
-                out |= d2 < 0.0;
+                double d2m = d2max, escaped = 0.0;
+                finish_run<Drift>(s, i, i + 1, dt_incr, kick, dt, d2m, escaped);
+                d2max = d2m;
+                out |= escaped < 0.0;
             }
         }
         return {d2max, out};
