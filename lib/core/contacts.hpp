@@ -16,13 +16,15 @@ struct PairList {
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
     std::vector<double> xs;           // tangential spring history (m); 0 when apart
-    // Each pair's force of the current pass (force on i from j, N/m), torques on i and j (N m/m,
-    // rotation effect only) and dissipated work (J/m, energy effect only).
-    std::vector<double> fx, fy, ti, tj, dissipated;
-    // Per row, during a pass: the force collected so far (reactions left by earlier rows of its
-    // block, then its own pairs and walls; for a late row, everything but its cross-block pairs
-    // until they are added). Zero between passes.
-    std::vector<double> acc_x, acc_y, acc_t;
+    // Each pair's force of the current pass (force on i from j, N/m; x and y interleaved, f[2k]
+    // and f[2k+1]), torques on i and j (N m/m, rotation effect only) and dissipated work (J/m,
+    // energy effect only).
+    std::vector<double> f, ti, tj, dissipated;
+    // Per row, during a pass: the force collected so far (x and y interleaved, acc[2r] and
+    // acc[2r+1]), from its own pairs, the reactions of the pairs of its block and its walls; for
+    // a late row everything but its cross-block pairs until they are added. Torque likewise in
+    // acc_t. Zero between passes.
+    std::vector<double> acc, acc_t;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
     // cross-block pairs late_pair[late_start[m] .. late_start[m+1]).
     std::vector<std::uint32_t> late_rows, late_start, late_pair;
@@ -31,7 +33,7 @@ struct PairList {
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(xs); add(fx); add(fy); add(ti); add(tj); add(dissipated); add(acc_x); add(acc_y); add(acc_t);
+        add(i); add(j); add(start); add(xs); add(f); add(ti); add(tj); add(dissipated); add(acc); add(acc_t);
         add(late_rows); add(late_start); add(late_pair);
         return b;
     }

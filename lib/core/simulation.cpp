@@ -412,13 +412,11 @@ void Simulation::rebuild() {
     }
     // Block layout of the force pass (stepper.cpp): per-pair forces, per-row accumulators, and the
     // late rows with their cross-block pairs in pair order.
-    pairs_.fx.assign(npairs, 0.0);
-    pairs_.fy.assign(npairs, 0.0);
+    pairs_.f.assign(2 * npairs, 0.0);
     pairs_.ti.assign(rot ? npairs : 0, 0.0);
     pairs_.tj.assign(rot ? npairs : 0, 0.0);
     pairs_.dissipated.assign(energy ? npairs : 0, 0.0);
-    pairs_.acc_x.assign(n, 0.0);
-    pairs_.acc_y.assign(n, 0.0);
+    pairs_.acc.assign(2 * n, 0.0);
     pairs_.acc_t.assign(rot ? n : 0, 0.0);
     pairs_.late_rows.clear();
     pairs_.late_start.assign(1, 0);

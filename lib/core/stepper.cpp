@@ -5,9 +5,9 @@
 //   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
 //                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
 //                    [+ torques, dissipation]; written with the pair
-//   2. row sums      each row adds its pairs' forces to the reactions (Newton's third law) that
-//                    earlier rows of the block left in its accumulator, and leaves its own
-//                    reactions in the accumulators of later rows of the block
+//   2. row sums      one flat loop over the block's pairs: each adds its force to its row's
+//                    accumulator and the reaction (Newton's third law) to its partner's, when the
+//                    partner is in the block; x and y move as one 16-byte value
 //   3. wall contacts of the rows that have disc-segment candidates
 //   4. end of step   gravity [+ viscous damping], the closing half-kick v += dt/2 F/m, then the next
 //                    step's half-kick and drift v += dt/2 F/m, x += dt v [+ rotation]; vectorised
@@ -39,6 +39,13 @@
 
 namespace sedem {
 
+namespace {
+// Two doubles (x, y) moved and summed as one: the row sums scatter a pair's force to two
+// accumulators, and one 16-byte load, subtract and store per accumulator halves that work.
+// (A GCC/Clang vector extension; it compiles to SSE2 or NEON, or to scalar code elsewhere.)
+typedef double vec2 __attribute__((vector_size(16)));
+}  // namespace
+
 template <std::uint32_t Mask> struct Simulation::Stepper {
     using E = Effects<Mask>;
 
@@ -62,7 +69,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double *__restrict omega = p.omega.data();
         const std::int32_t *__restrict mat = p.material.data();
         const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
-        double *__restrict xs = pl.xs.data(), *__restrict pfx = pl.fx.data(), *__restrict pfy = pl.fy.data();
+        double *__restrict xs = pl.xs.data(), *__restrict pf = pl.f.data();
         double *__restrict pti = pl.ti.data(), *__restrict ptj = pl.tj.data(), *__restrict pdiss = pl.dissipated.data();
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
@@ -115,8 +122,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             xsn = touch ? xsn : 0.0;
             ft = touch ? ft : 0.0;
             xs[k] = xsn;
-            pfx[k] = -fn * nx + ft * tx;
-            pfy[k] = -fn * ny + ft * ty;
+            pf[2 * k] = -fn * nx + ft * tx;
+            pf[2 * k + 1] = -fn * ny + ft * ty;
             if constexpr (E::rotation) { pti[k] = ai * ft; ptj[k] = aj * ft; }
             if constexpr (E::energy) pdiss[k] = diss;
         }
@@ -139,18 +146,19 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double *__restrict torque = p.torque.data();
         const double *__restrict inv_inertia = p.inv_inertia.data();
         double *__restrict disc_diss = p.dissipated.data();
-        double *__restrict acc_x = pl.acc_x.data(), *__restrict acc_y = pl.acc_y.data();
-        double *__restrict acc_t = pl.acc_t.data();
+        double *__restrict acc = pl.acc.data(), *__restrict acc_t = pl.acc_t.data();
         const double gx = s.opt_.gravity[0], gy = s.opt_.gravity[1], nu = s.opt_.viscous_damping;
         const double h = 0.5 * dt_incr, hd = 0.5 * dt;
         const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
         const double xmax = s.opt_.domain_max[0], ymax = s.opt_.domain_max[1];
         double d2m = d2max, esc = escaped;
+        // A 64-bit index: with a 32-bit one the compiler must allow for wrap-around and emits
+        // gathers and scatters instead of contiguous loads and stores.
 #pragma omp simd reduction(max : d2m) reduction(min : esc)
-        for (std::uint32_t i = from; i < to; ++i) {
-            double fx = acc_x[i], fy = acc_y[i];
-            acc_x[i] = 0.0;
-            acc_y[i] = 0.0;
+        for (std::size_t i = from; i < to; ++i) {
+            double fx = acc[2 * i], fy = acc[2 * i + 1];
+            acc[2 * i] = 0.0;
+            acc[2 * i + 1] = 0.0;
             const double imi = im[i];
             if constexpr (E::viscous) {
                 const double pvx = vx[i] + h * f_x[i] * imi, pvy = vy[i] + h * f_y[i] * imi;
@@ -223,10 +231,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double *__restrict disc_diss = p.dissipated.data();
 
         const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
+        const std::uint32_t *__restrict pi = pl.i.data();
 
-        double *__restrict acc_x = pl.acc_x.data(), *__restrict acc_y = pl.acc_y.data();
-        double *__restrict acc_t = pl.acc_t.data();
-        const double *__restrict efx = pl.fx.data(), *__restrict efy = pl.fy.data();
+        double *__restrict acc = pl.acc.data(), *__restrict acc_t = pl.acc_t.data();
+        vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
+        const vec2 *__restrict ef2 = reinterpret_cast<const vec2 *>(pl.f.data());
         const double *__restrict eti = pl.ti.data(), *__restrict etj = pl.tj.data(), *__restrict epd = pl.dissipated.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data();
@@ -252,28 +261,20 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 // 1. Every pair force of the block (vectorised).
                 if (nmat == 1) pair_block<true>(s, start[r0], start[r1], dt_incr);
                 else pair_block<false>(s, start[r0], start[r1], dt_incr);
-                // 2. Each row's sum of its pair forces, added to the reactions its earlier rows left
-                //    in acc; the reaction on a later row of the block goes into that row's acc.
-                for (std::uint32_t i = r0; i < r1; ++i) {
-                    double fx = acc_x[i], fy = acc_y[i], tq = 0.0, diss = 0.0;
-                    if constexpr (E::rotation) tq = acc_t[i];
-                    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-                        const double pfx = efx[k], pfy = efy[k];
-                        fx += pfx;
-                        fy += pfy;
-                        if constexpr (E::rotation) tq += eti[k];
-                        if constexpr (E::energy) diss += epd[k];
-                        const std::uint32_t j = pj[k];
-                        if (j < r1) {  // a later row of this block; otherwise j is late (below)
-                            acc_x[j] -= pfx;
-                            acc_y[j] -= pfy;
-                            if constexpr (E::rotation) acc_t[j] += etj[k];
-                        }
+                // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
+                //    its force to its row and its reaction to its partner if the partner is in
+                //    this block (else the partner is late, below). A loop per row would mispredict
+                //    at the end of every row.
+                for (std::size_t k = start[r0], k1 = start[r1]; k < k1; ++k) {
+                    const std::uint32_t i = pi[k], j = pj[k];
+                    const vec2 f = ef2[k];
+                    acc2[i] += f;
+                    if constexpr (E::rotation) acc_t[i] += eti[k];
+                    if constexpr (E::energy) disc_diss[i] += epd[k];
+                    if (j < r1) {
+                        acc2[j] -= f;
+                        if constexpr (E::rotation) acc_t[j] += etj[k];
                     }
-                    acc_x[i] = fx;
-                    acc_y[i] = fy;
-                    if constexpr (E::rotation) acc_t[i] = tq;
-                    if constexpr (E::energy) disc_diss[i] += diss;
                 }
                 // 3. Disc-segment contacts of the block's rows that have wall candidates.
                 for (const std::uint32_t *wr = std::lower_bound(wall_rows, wall_rows_end, r0);
@@ -317,8 +318,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         if constexpr (E::rotation) tq += g.arm * t.force;
                         if constexpr (E::energy) diss += t.slip_work;
                     }
-                    acc_x[i] += fx;
-                    acc_y[i] += fy;
+                    acc[2 * i] += fx;
+                    acc[2 * i + 1] += fy;
                     if constexpr (E::rotation) acc_t[i] += tq;
                     if constexpr (E::energy) disc_diss[i] += diss;
                 }
@@ -344,8 +345,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 const std::uint32_t i = late_rows[m];
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
                     const std::uint32_t k = late_pair[e];
-                    acc_x[i] -= efx[k];
-                    acc_y[i] -= efy[k];
+                    acc2[i] -= ef2[k];
                     if constexpr (E::rotation) acc_t[i] += etj[k];
                 }
                 double d2m = d2max, escaped = 0.0;
