@@ -16,24 +16,33 @@ struct PairList {
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
     std::vector<double> xs;           // tangential spring history (m); 0 when apart
-    // Each pair's force of the current pass (force on i from j, N/m; x and y interleaved, f[2k]
-    // and f[2k+1]), torques on i and j (N m/m, rotation effect only) and dissipated work (J/m,
-    // energy effect only).
-    std::vector<double> f, ti, tj, dissipated;
+    // Each pair's force of the current pass lives only while its block is swept, in the sweeping
+    // thread's scratch (per pair of the block: force on i from j, x and y interleaved (N/m); with
+    // rotation the torques on i and j (N m/m); with energy tracking the dissipated work (J/m)):
+    // a list-sized array would stream through memory twice per step for nothing. scratch holds
+    // one slice of scratch_stride doubles per thread, sized for the largest block.
+    std::vector<double> scratch;
+    std::size_t scratch_stride = 0, max_block_pairs = 0;
     // Per row, during a pass: the force collected so far (x and y interleaved, acc[2r] and
     // acc[2r+1]), from its own pairs, the reactions of the pairs of its block and its walls; for
     // a late row everything but its cross-block pairs until they are added. Torque likewise in
     // acc_t. Zero between passes.
     std::vector<double> acc, acc_t;
+    // Cross-block pairs (partner j in a later block than row i), numbered in pair order; block b's
+    // are [block_cross[b], block_cross[b+1]). Their forces (x, y interleaved) and partner torques
+    // are kept for the late rows.
+    std::vector<std::uint32_t> block_cross;
+    std::vector<double> cross_f, cross_tj;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
-    // cross-block pairs late_pair[late_start[m] .. late_start[m+1]).
+    // cross-block pairs (numbers as above) late_pair[late_start[m] .. late_start[m+1]).
     std::vector<std::uint32_t> late_rows, late_start, late_pair;
 
     std::size_t size() const { return i.size(); }
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(xs); add(f); add(ti); add(tj); add(dissipated); add(acc); add(acc_t);
+        add(i); add(j); add(start); add(xs); add(scratch); add(acc); add(acc_t);
+        add(block_cross); add(cross_f); add(cross_tj);
         add(late_rows); add(late_start); add(late_pair);
         return b;
     }

@@ -412,10 +412,6 @@ void Simulation::rebuild() {
     }
     // Block layout of the force pass (stepper.cpp): per-pair forces, per-row accumulators, and the
     // late rows with their cross-block pairs in pair order.
-    pairs_.f.assign(2 * npairs, 0.0);
-    pairs_.ti.assign(rot ? npairs : 0, 0.0);
-    pairs_.tj.assign(rot ? npairs : 0, 0.0);
-    pairs_.dissipated.assign(energy ? npairs : 0, 0.0);
     pairs_.acc.assign(2 * n, 0.0);
     pairs_.acc_t.assign(rot ? n : 0, 0.0);
     pairs_.late_rows.clear();
@@ -434,8 +430,28 @@ void Simulation::rebuild() {
                 pairs_.late_start.push_back(pairs_.late_start.back() + incoming[r + 1]);
             }
         pairs_.late_pair.resize(pairs_.late_start.back());
-        for (std::size_t k = 0; k < npairs; ++k)
-            if (pairs_.j[k] / B != pairs_.i[k] / B) pairs_.late_pair[slot[pairs_.j[k]]++] = static_cast<std::uint32_t>(k);
+        // Cross-block pairs numbered in pair order, block by block; the largest block sizes the
+        // threads' scratch.
+        const std::size_t nblocks = (n + B - 1) / B;
+        pairs_.block_cross.assign(nblocks + 1, 0);
+        std::uint32_t ncross = 0;
+        std::size_t max_pairs = 0;
+        for (std::size_t b = 0; b < nblocks; ++b) {
+            pairs_.block_cross[b] = ncross;
+            const std::size_t k0 = count[b * B], k1 = count[std::min(n, (b + 1) * B)];
+            max_pairs = std::max(max_pairs, k1 - k0);
+            for (std::size_t k = k0; k < k1; ++k)
+                if (pairs_.j[k] / B != b) pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
+        }
+        pairs_.block_cross[nblocks] = ncross;
+        pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
+        pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
+        // Per thread: force (2), torques on i and j (rotation), dissipation (energy), rounded up
+        // to whole cache lines so that threads never share one.
+        const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
+        pairs_.max_block_pairs = max_pairs;
+        pairs_.scratch_stride = (per_pair * max_pairs + 7) / 8 * 8;
+        pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
     }
 
     // 6. Disc-segment candidates: segments binned into the cells their box (grown by r_max + skin)

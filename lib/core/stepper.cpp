@@ -29,6 +29,8 @@
 #include <cmath>
 #include <utility>
 
+#include <omp.h>
+
 #include "boundaries/wall_contact.hpp"
 #include "core/simulation.hpp"
 #include "physics/normal_dashpot.hpp"
@@ -54,12 +56,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         int out = 0;
     };
 
-    // Phase 1 of a block: the force of every pair k in [k0, k1), written with the pair (force on
-    // i from j, torques on i and j, dissipation), from positions and velocities no row of the
-    // block has changed yet. Branch-free so that it vectorises (gathers of the discs' state):
+    // Phase 1 of a block: the force of every pair k in [k0, k1), written to the thread's scratch at
+    // k - k0 (force on i from j, torques on i and j, dissipation; layout in PairList::scratch),
+    // from positions and velocities no row of the block has changed yet. Branch-free so that it vectorises (gathers of the discs' state):
     // a pair that does not touch computes the same arithmetic and is masked to zero.
     template <bool OneMaterial>
-    static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr) {
+    static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr, double *out) {
         const ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
         const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
@@ -69,8 +71,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double *__restrict omega = p.omega.data();
         const std::int32_t *__restrict mat = p.material.data();
         const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
-        double *__restrict xs = pl.xs.data(), *__restrict pf = pl.f.data();
-        double *__restrict pti = pl.ti.data(), *__restrict ptj = pl.tj.data(), *__restrict pdiss = pl.dissipated.data();
+        const std::size_t np = k1 - k0;
+        double *__restrict xs = pl.xs.data();
+        // Shifted so that pair k lands at k - k0.
+        double *__restrict pf = out - 2 * k0, *__restrict pti = out + 2 * np - k0;
+        double *__restrict ptj = pti + np, *__restrict pdiss = out + (E::rotation ? 4 : 2) * np - k0;
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
         const ContactParams one = table[0];
@@ -235,8 +240,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 
         double *__restrict acc = pl.acc.data(), *__restrict acc_t = pl.acc_t.data();
         vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
-        const vec2 *__restrict ef2 = reinterpret_cast<const vec2 *>(pl.f.data());
-        const double *__restrict eti = pl.ti.data(), *__restrict etj = pl.tj.data(), *__restrict epd = pl.dissipated.data();
+        vec2 *__restrict cross2 = reinterpret_cast<vec2 *>(pl.cross_f.data());
+        double *__restrict cross_tj = pl.cross_tj.data();
+        const std::uint32_t *__restrict block_cross = pl.block_cross.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data();
 
@@ -254,26 +260,39 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         int out = 0;
 #pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
         {
+            double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
                 const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
                 // 1. Every pair force of the block (vectorised).
-                if (nmat == 1) pair_block<true>(s, start[r0], start[r1], dt_incr);
-                else pair_block<false>(s, start[r0], start[r1], dt_incr);
+                const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
+                if (nmat == 1) pair_block<true>(s, k0, k1, dt_incr, scratch);
+                else pair_block<false>(s, k0, k1, dt_incr, scratch);
                 // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
                 //    its force to its row and its reaction to its partner if the partner is in
-                //    this block (else the partner is late, below). A loop per row would mispredict
-                //    at the end of every row.
-                for (std::size_t k = start[r0], k1 = start[r1]; k < k1; ++k) {
-                    const std::uint32_t i = pi[k], j = pj[k];
-                    const vec2 f = ef2[k];
-                    acc2[i] += f;
-                    if constexpr (E::rotation) acc_t[i] += eti[k];
-                    if constexpr (E::energy) disc_diss[i] += epd[k];
-                    if (j < r1) {
-                        acc2[j] -= f;
-                        if constexpr (E::rotation) acc_t[j] += etj[k];
+                //    this block; else the partner is late and the force is kept for it (below). A
+                //    loop per row would mispredict at the end of every row.
+                {
+                    const vec2 *__restrict f2 = reinterpret_cast<const vec2 *>(scratch);
+                    const double *__restrict bti = scratch + 2 * np, *__restrict btj = bti + np;
+                    const double *__restrict bdiss = scratch + (E::rotation ? 4 : 2) * np;
+                    std::uint32_t c = block_cross[b];
+                    for (std::size_t m = 0; m < np; ++m) {
+                        const std::size_t k = k0 + m;
+                        const std::uint32_t i = pi[k], j = pj[k];
+                        const vec2 f = f2[m];
+                        acc2[i] += f;
+                        if constexpr (E::rotation) acc_t[i] += bti[m];
+                        if constexpr (E::energy) disc_diss[i] += bdiss[m];
+                        if (j < r1) {
+                            acc2[j] -= f;
+                            if constexpr (E::rotation) acc_t[j] += btj[m];
+                        } else {
+                            cross2[c] = f;
+                            if constexpr (E::rotation) cross_tj[c] = btj[m];
+                            ++c;
+                        }
                     }
                 }
                 // 3. Disc-segment contacts of the block's rows that have wall candidates.
@@ -338,15 +357,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;
             }
-            // Late rows: add the forces of pairs from earlier blocks (stored with the pair, force on
-            // the pair's i, so minus here), in a fixed order, then finish them as step 4 does.
+            // Late rows: add the forces of pairs from earlier blocks (kept as the force on the
+            // pair's i, so minus here), in a fixed order, then finish them as step 4 does.
 #pragma omp for schedule(static)
             for (std::int64_t m = 0; m < nlate; ++m) {
                 const std::uint32_t i = late_rows[m];
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
-                    const std::uint32_t k = late_pair[e];
-                    acc2[i] -= ef2[k];
-                    if constexpr (E::rotation) acc_t[i] += etj[k];
+                    const std::uint32_t c = late_pair[e];
+                    acc2[i] -= cross2[c];
+                    if constexpr (E::rotation) acc_t[i] += cross_tj[c];
                 }
                 double d2m = d2max, escaped = 0.0;
                 finish_run<Drift>(s, i, i + 1, dt_incr, kick, dt, d2m, escaped);
