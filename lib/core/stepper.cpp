@@ -4,7 +4,7 @@
 // whole blocks). For each block:
 //   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
 //                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
-//                    [+ torques, dissipation]; written with the pair
+//                    [+ torques, dissipation]; written to the sweeping thread's scratch
 //   2. row sums      one flat loop over the block's pairs: each adds its force to its row's
 //                    accumulator and the reaction (Newton's third law) to its partner's, when the
 //                    partner is in the block; x and y move as one 16-byte value
@@ -17,7 +17,7 @@
 // Why finishing a row in place is safe: nothing in its block reads the row after step 1 (rows only
 // read partners j > i, and all of the block's pair forces are computed first), and a row that a
 // pair from an earlier block acts on is "late": its force is completed, and it is finished, after
-// every block is done, from the pair forces stored with those pairs. Blocks do not depend on the
+// every block is done, from the forces the row sums kept for those cross-block pairs. Blocks do not depend on the
 // thread count and each is swept in order, so every disc's force is summed in the same order for
 // any number of threads and the result is bitwise identical.
 //
