@@ -10,8 +10,15 @@ namespace sedem {
 
 struct PairList {
     // Rows (discs) are swept in fixed blocks of block_rows; see stepper.cpp for why a row can be
-    // finished in place and what makes a row "late".
-    static constexpr std::uint32_t block_rows = 2048;
+    // finished in place and what makes a row "late". Blocks of 2,048 rows, or of 1,024 below
+    // 16,384 discs, so that a small pile still has enough blocks to share between threads (a
+    // smaller block has more late rows: 1,024 costs Scene A 7%). The size depends on the number
+    // of discs only, never on the threads, so the sums run in the same order on any team.
+    static constexpr std::uint32_t small_block_rows = 1024, large_block_rows = 2048;
+    static std::uint32_t block_rows_for(std::size_t n) {
+        return n < 8u * large_block_rows ? small_block_rows : large_block_rows;
+    }
+    std::uint32_t block_rows = large_block_rows;  // of the current list
 
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])

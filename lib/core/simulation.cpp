@@ -418,7 +418,8 @@ void Simulation::rebuild() {
     pairs_.late_start.assign(1, 0);
     pairs_.late_pair.clear();
     {
-        constexpr std::uint32_t B = PairList::block_rows;
+        pairs_.block_rows = PairList::block_rows_for(n);
+        const std::uint32_t B = pairs_.block_rows;
         std::vector<std::uint32_t> incoming(n + 1, 0);
         for (std::size_t k = 0; k < npairs; ++k)
             if (pairs_.j[k] / B != pairs_.i[k] / B) ++incoming[pairs_.j[k] + 1];

@@ -123,7 +123,7 @@ private:
     // a fork/join costs more than it saves, and on a shared machine (ctest -j, a host model's own
     // threads) idle team members wait on descheduled peers. Results do not depend on the team size
     // (every loop writes each item once, forces are gathered per disc).
-    static constexpr std::int64_t kMinItemsPerThread = 2048;
+    static constexpr std::int64_t kMinItemsPerThread = PairList::small_block_rows;
     int team(std::int64_t items) const {
         const std::int64_t t = items / kMinItemsPerThread;
         return t <= 1 ? 1 : static_cast<int>(std::min<std::int64_t>(threads_, t));

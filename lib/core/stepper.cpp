@@ -1,7 +1,7 @@
 // The stepping loop: velocity Verlet, compiled once per effect combination.
 //
-// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (a thread takes
-// whole blocks). For each block:
+// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (2,048, or 1,024
+// below 16,384 discs; a thread takes whole blocks). For each block:
 //   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
 //                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
 //                    [+ torques, dissipation]; written to the sweeping thread's scratch
@@ -252,7 +252,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         std::int8_t *__restrict wside = wl.side.data();
 
         const std::int64_t n = static_cast<std::int64_t>(p.size());
-        const std::int64_t B = PairList::block_rows;
+        const std::int64_t B = pl.block_rows;
         const std::int64_t nblocks = (n + B - 1) / B;
         const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
 
