@@ -30,11 +30,13 @@ struct PairList {
     // one slice of scratch_stride doubles per thread, sized for the largest block.
     std::vector<double> scratch;
     std::size_t scratch_stride = 0, max_block_pairs = 0;
-    // Per row, during a pass: the force collected so far (x and y interleaved, acc[2r] and
-    // acc[2r+1]), from its own pairs, the reactions of the pairs of its block and its walls; for
-    // a late row everything but its cross-block pairs until they are added. Torque likewise in
-    // acc_t. Zero between passes.
-    std::vector<double> acc, acc_t;
+    // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
+    // row the force collected so far (x and y side by side), from its own pairs, the reactions
+    // of the pairs of its block and its walls, then block_rows torques (rotation). Zero between
+    // blocks. A late row's sum moves to late_acc (late_acc_t) at the end of its block and is
+    // completed there.
+    std::size_t scratch_acc = 0;
+    std::vector<double> late_acc, late_acc_t;
     // Cross-block pairs (partner j in a later block than row i), numbered in pair order; block b's
     // are [block_cross[b], block_cross[b+1]). Their forces (x, y interleaved) and partner torques
     // are kept for the late rows.
@@ -48,7 +50,7 @@ struct PairList {
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(xs); add(scratch); add(acc); add(acc_t);
+        add(i); add(j); add(start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
         add(block_cross); add(cross_f); add(cross_tj);
         add(late_rows); add(late_start); add(late_pair);
         return b;

@@ -412,8 +412,6 @@ void Simulation::rebuild() {
     }
     // Block layout of the force pass (stepper.cpp): per-pair forces, per-row accumulators, and the
     // late rows with their cross-block pairs in pair order.
-    pairs_.acc.assign(2 * n, 0.0);
-    pairs_.acc_t.assign(rot ? n : 0, 0.0);
     pairs_.late_rows.clear();
     pairs_.late_start.assign(1, 0);
     pairs_.late_pair.clear();
@@ -451,7 +449,10 @@ void Simulation::rebuild() {
         // to whole cache lines so that threads never share one.
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
         pairs_.max_block_pairs = max_pairs;
-        pairs_.scratch_stride = (per_pair * max_pairs + 7) / 8 * 8;
+        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;  // whole cache lines
+        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * B + 7) / 8 * 8;
+        pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
+        pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
         pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
     }
 

@@ -73,9 +73,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
         const std::size_t np = k1 - k0;
         double *__restrict xs = pl.xs.data();
-        // Shifted so that pair k lands at k - k0.
-        double *__restrict pf = out - 2 * k0, *__restrict pti = out + 2 * np - k0;
-        double *__restrict ptj = pti + np, *__restrict pdiss = out + (E::rotation ? 4 : 2) * np - k0;
+        double *__restrict pf = out, *__restrict pti = out + 2 * np;
+        double *__restrict ptj = pti + np, *__restrict pdiss = out + (E::rotation ? 4 : 2) * np;
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
         const ContactParams one = table[0];
@@ -127,19 +126,22 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             xsn = touch ? xsn : 0.0;
             ft = touch ? ft : 0.0;
             xs[k] = xsn;
-            pf[2 * k] = -fn * nx + ft * tx;
-            pf[2 * k + 1] = -fn * ny + ft * ty;
-            if constexpr (E::rotation) { pti[k] = ai * ft; ptj[k] = aj * ft; }
-            if constexpr (E::energy) pdiss[k] = diss;
+            const std::size_t m = k - k0;  // the pair's place in the scratch
+            pf[2 * m] = -fn * nx + ft * tx;
+            pf[2 * m + 1] = -fn * ny + ft * ty;
+            if constexpr (E::rotation) { pti[m] = ai * ft; ptj[m] = aj * ft; }
+            if constexpr (E::energy) pdiss[m] = diss;
         }
     }
 
     // Step 4 of a block for the rows [from, to), none of them late: viscous damping and gravity,
-    // then the end of the step (see pass). Its own function with __restrict arrays, so that the
-    // loop vectorises.
+    // then the end of the step (see pass). acc and acc_t hold row i's collected force at
+    // acc[2(i - base)], acc[2(i - base) + 1] and torque at acc_t[i - base]; they are zeroed.
+    // Its own function with __restrict arrays, so that the loop vectorises.
     template <bool Drift>
-    static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double dt_incr, double kick,
-                           double dt, double &d2max, double &escaped) {
+    static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double *__restrict acc,
+                           double *__restrict acc_t, std::size_t base, double dt_incr, double kick, double dt, double &d2max,
+                           double &escaped) {
         ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
         double *__restrict x = p.x.data(), *__restrict y = p.y.data();
@@ -151,7 +153,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double *__restrict torque = p.torque.data();
         const double *__restrict inv_inertia = p.inv_inertia.data();
         double *__restrict disc_diss = p.dissipated.data();
-        double *__restrict acc = pl.acc.data(), *__restrict acc_t = pl.acc_t.data();
         const double gx = s.opt_.gravity[0], gy = s.opt_.gravity[1], nu = s.opt_.viscous_damping;
         const double h = 0.5 * dt_incr, hd = 0.5 * dt;
         const double xmin = s.opt_.domain_min[0], ymin = s.opt_.domain_min[1];
@@ -161,9 +162,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         // gathers and scatters instead of contiguous loads and stores.
 #pragma omp simd reduction(max : d2m) reduction(min : esc)
         for (std::size_t i = from; i < to; ++i) {
-            double fx = acc[2 * i], fy = acc[2 * i + 1];
-            acc[2 * i] = 0.0;
-            acc[2 * i + 1] = 0.0;
+            const std::size_t a = i - base;
+            double fx = acc[2 * a], fy = acc[2 * a + 1];
+            acc[2 * a] = 0.0;
+            acc[2 * a + 1] = 0.0;
             const double imi = im[i];
             if constexpr (E::viscous) {
                 const double pvx = vx[i] + h * f_x[i] * imi, pvy = vy[i] + h * f_y[i] * imi;
@@ -178,8 +180,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const double ax = fx * imi, ay = fy * imi;
             double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
             if constexpr (E::rotation) {
-                const double tq = acc_t[i];
-                acc_t[i] = 0.0;
+                const double tq = acc_t[a];
+                acc_t[a] = 0.0;
                 torque[i] = tq;
                 omega[i] += kick * tq * inv_inertia[i];
                 if constexpr (Drift) {
@@ -238,8 +240,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
         const std::uint32_t *__restrict pi = pl.i.data();
 
-        double *__restrict acc = pl.acc.data(), *__restrict acc_t = pl.acc_t.data();
-        vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
+        double *__restrict late_acc = pl.late_acc.data(), *__restrict late_acc_t = pl.late_acc_t.data();
+        vec2 *__restrict late_acc2 = reinterpret_cast<vec2 *>(late_acc);
         vec2 *__restrict cross2 = reinterpret_cast<vec2 *>(pl.cross_f.data());
         double *__restrict cross_tj = pl.cross_tj.data();
         const std::uint32_t *__restrict block_cross = pl.block_cross.data();
@@ -261,12 +263,16 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 #pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
         {
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
+            double *const block_acc = scratch + pl.scratch_acc, *const block_acc_t = block_acc + 2 * B;
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
                 const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
+                // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
+                double *__restrict acc = block_acc, *__restrict acc_t = block_acc_t;
+                vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
                 if (nmat == 1) pair_block<true>(s, k0, k1, dt_incr, scratch);
                 else pair_block<false>(s, k0, k1, dt_incr, scratch);
                 // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
@@ -280,12 +286,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     std::uint32_t c = block_cross[b];
                     for (std::size_t m = 0; m < np; ++m) {
                         const std::size_t k = k0 + m;
-                        const std::uint32_t i = pi[k], j = pj[k];
+                        const std::uint32_t i = pi[k] - r0, j = pj[k] - r0;  // places in the block
                         const vec2 f = f2[m];
                         acc2[i] += f;
                         if constexpr (E::rotation) acc_t[i] += bti[m];
-                        if constexpr (E::energy) disc_diss[i] += bdiss[m];
-                        if (j < r1) {
+                        if constexpr (E::energy) disc_diss[pi[k]] += bdiss[m];
+                        if (j < r1 - r0) {
                             acc2[j] -= f;
                             if constexpr (E::rotation) acc_t[j] += btj[m];
                         } else {
@@ -337,20 +343,27 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         if constexpr (E::rotation) tq += g.arm * t.force;
                         if constexpr (E::energy) diss += t.slip_work;
                     }
-                    acc[2 * i] += fx;
-                    acc[2 * i + 1] += fy;
-                    if constexpr (E::rotation) acc_t[i] += tq;
+                    acc[2 * (i - r0)] += fx;
+                    acc[2 * (i - r0) + 1] += fy;
+                    if constexpr (E::rotation) acc_t[i - r0] += tq;
                     if constexpr (E::energy) disc_diss[i] += diss;
                 }
                 // 4. Body forces and the end of the step, vectorised over runs of rows between the
-                //    late rows; a late row keeps its force in acc until every block is done.
+                //    late rows; a late row's force so far moves to late_acc until every block is done.
                 double d2m = 0.0, escaped = 0.0;
                 std::uint32_t from = r0;
                 const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0);
                 for (;;) {
                     const std::uint32_t to = lr != late_rows + nlate && *lr < r1 ? *lr : r1;
-                    finish_run<Drift>(s, from, to, dt_incr, kick, dt, d2m, escaped);
+                    finish_run<Drift>(s, from, to, acc, acc_t, r0, dt_incr, kick, dt, d2m, escaped);
                     if (to == r1) break;
+                    const std::size_t m = static_cast<std::size_t>(lr - late_rows);
+                    late_acc2[m] = acc2[to - r0];
+                    acc2[to - r0] = vec2{0.0, 0.0};
+                    if constexpr (E::rotation) {
+                        late_acc_t[m] = acc_t[to - r0];
+                        acc_t[to - r0] = 0.0;
+                    }
                     from = to + 1;
                     ++lr;
                 }
@@ -364,11 +377,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 const std::uint32_t i = late_rows[m];
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
                     const std::uint32_t c = late_pair[e];
-                    acc2[i] -= cross2[c];
-                    if constexpr (E::rotation) acc_t[i] += cross_tj[c];
+                    late_acc2[m] -= cross2[c];
+                    if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
                 }
                 double d2m = d2max, escaped = 0.0;
-                finish_run<Drift>(s, i, i + 1, dt_incr, kick, dt, d2m, escaped);
+                finish_run<Drift>(s, i, i + 1, late_acc + 2 * m, late_acc_t + m, i, dt_incr, kick, dt, d2m,
+                                  escaped);
                 d2max = d2m;
                 out |= escaped < 0.0;
             }

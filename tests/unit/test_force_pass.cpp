@@ -113,3 +113,42 @@ TEST(ForcePass, SameStateOnOneAndTwoThreadsWithCrossBlockPairs) {
     for (std::size_t k = 0; k < state[0].size(); ++k) differ += state[0][k] != state[1][k];
     EXPECT_EQ(differ, 0u);
 }
+
+// With rotation, every pair's forces and torques are equal and opposite about any point: for
+// lever arms that sum to the centre distance, sum_i (tau_i + (x_i - c) x F_i) = 0 and
+// sum_i F_i = 0 exactly, up to rounding. A cross-block pair whose force or torque the late rows
+// lost or counted twice breaks both by far more than rounding. Discs thrown at each other (random
+// velocities, no gravity, no walls, no damping) so that the tangential springs are stretched and
+// slipping when the forces are compared.
+TEST(ForcePass, ForcesAndTorquesBalanceAcrossBlocks) {
+    const std::size_t n = 6000;
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> ur(2.0, 2.6);
+    std::normal_distribution<double> uv(0.0, 2.0);
+    std::vector<Disc> discs(n);  // a 100 x 60 grid of 4.8 m: neighbours overlap by up to 0.4 m
+    for (std::size_t k = 0; k < n; ++k) discs[k] = {4.8 * (k % 100), 4.8 * (k / 100), ur(rng)};
+    for (int threads : {1, 2}) {
+        SimulationOptions o = options(effect::rotation, 0.0);
+        o.threads = threads;
+        Simulation s(o);
+        s.add_material(material(1e8, 0.3e8, 0.5));
+        for (const Disc &q : discs) add_disc(s, q.x, q.y, q.r, 0, uv(rng), uv(rng));
+        s.step(50);
+        ASSERT_GT(s.diagnostics().contacts, n / 4);
+        const ParticleStore &p = s.particles();
+        const double cx = 240.0, cy = 144.0;  // the middle of the grid
+        double fx = 0.0, fy = 0.0, moment = 0.0, fscale = 0.0, mscale = 0.0, tmax = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double arm = (p.x[i] - cx) * p.fy[i] - (p.y[i] - cy) * p.fx[i];
+            fx += p.fx[i];
+            fy += p.fy[i];
+            moment += p.torque[i] + arm;
+            fscale += std::hypot(p.fx[i], p.fy[i]);
+            mscale += std::fabs(p.torque[i]) + std::fabs(arm);
+            tmax = std::max(tmax, std::fabs(p.torque[i]));
+        }
+        ASSERT_GT(tmax, 0.0) << "no tangential force: the test would not see a lost torque";
+        EXPECT_LT(std::hypot(fx, fy), 1e-12 * fscale) << threads << " thread(s)";
+        EXPECT_LT(std::fabs(moment), 1e-12 * mscale) << threads << " thread(s)";
+    }
+}
