@@ -46,6 +46,14 @@ target_link_libraries(sedem_core PUBLIC OpenMP::OpenMP_CXX)
 # No code reads errno after a math call (sqrt is then one instruction, not a call check) or the
 # floating-point exception flags (so branch-free selects over a division may vectorise).
 target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno -fno-trapping-math)
+# On a CPU with AVX-512, 512-bit vectors in the force pass: Scene A 7-9% faster than GCC's default
+# 256-bit choice once the pass was bound by its vectorised pair loop (docs/performance.md). It only
+# states a preference: without AVX-512 it changes nothing.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mprefer-vector-width=512 SEDEM_HAS_PREFER_VECTOR_WIDTH)
+if(SEDEM_NATIVE AND SEDEM_HAS_PREFER_VECTOR_WIDTH)
+  target_compile_options(sedem_core PRIVATE -mprefer-vector-width=512)
+endif()
 target_compile_definitions(sedem_core PRIVATE SEDEM_COMPILED_EFFECTS=${SEDEM_COMPILED_EFFECTS})
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).

@@ -143,7 +143,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                            double *__restrict acc_t, std::size_t base, double dt_incr, double kick, double dt, double &d2max,
                            double &escaped) {
         ParticleStore &p = s.p_;
-        PairList &pl = s.pairs_;
         double *__restrict x = p.x.data(), *__restrict y = p.y.data();
         double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
         double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
