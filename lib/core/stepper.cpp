@@ -17,9 +17,9 @@
 // Why finishing a row in place is safe: nothing in its block reads the row after step 1 (rows only
 // read partners j > i, and all of the block's pair forces are computed first), and a row that a
 // pair from an earlier block acts on is "late": its force is completed, and it is finished, after
-// every block is done, from the forces the row sums kept for those cross-block pairs. Blocks do not depend on the
-// thread count and each is swept in order, so every disc's force is summed in the same order for
-// any number of threads and the result is bitwise identical.
+// every block is done, from the forces the row sums kept for those cross-block pairs. Blocks do
+// not depend on the thread count and each is swept in order, so every disc's force is summed in
+// the same order for any number of threads and the result is bitwise identical.
 //
 // Velocity-dependent forces (dashpot, viscous damping) use the predicted end-of-step velocity
 // v(t+dt/2) + dt/2 F(t)/m, which keeps them second order (the bare half-step velocity lags by
@@ -58,8 +58,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 
     // Phase 1 of a block: the force of every pair k in [k0, k1), written to the thread's scratch at
     // k - k0 (force on i from j, torques on i and j, dissipation; layout in PairList::scratch),
-    // from positions and velocities no row of the block has changed yet. Branch-free so that it vectorises (gathers of the discs' state):
-    // a pair that does not touch computes the same arithmetic and is masked to zero.
+    // from positions and velocities no row of the block has changed yet. Branch-free so that it
+    // vectorises (gathers of the discs' state): a pair that does not touch computes the same
+    // arithmetic and is masked to zero.
     template <bool OneMaterial>
     static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr, double *out) {
         const ParticleStore &p = s.p_;
@@ -140,8 +141,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // Its own function with __restrict arrays, so that the loop vectorises.
     template <bool Drift>
     static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double *__restrict acc,
-                           double *__restrict acc_t, std::size_t base, double dt_incr, double kick, double dt, double &d2max,
-                           double &escaped) {
+                           double *__restrict acc_t, std::size_t base, double dt_incr, double kick,
+                           double dt, double &d2max, double &escaped) {
         ParticleStore &p = s.p_;
         double *__restrict x = p.x.data(), *__restrict y = p.y.data();
         double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
@@ -261,8 +262,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         int out = 0;
 #pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
         {
+            // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
-            double *const block_acc = scratch + pl.scratch_acc, *const block_acc_t = block_acc + 2 * B;
+            double *const block_acc = scratch + pl.scratch_acc;
+            double *const block_acc_t = E::rotation ? block_acc + 2 * B : nullptr;
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
@@ -348,7 +351,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     if constexpr (E::energy) disc_diss[i] += diss;
                 }
                 // 4. Body forces and the end of the step, vectorised over runs of rows between the
-                //    late rows; a late row's force so far moves to late_acc until every block is done.
+                //    late rows; a late row's force so far moves to late_acc until every block is
+                //    done.
                 double d2m = 0.0, escaped = 0.0;
                 std::uint32_t from = r0;
                 const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0);
@@ -380,8 +384,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
                 }
                 double d2m = d2max, escaped = 0.0;
-                finish_run<Drift>(s, i, i + 1, late_acc + 2 * m, late_acc_t + m, i, dt_incr, kick, dt, d2m,
-                                  escaped);
+                finish_run<Drift>(s, i, i + 1, late_acc + 2 * m, E::rotation ? late_acc_t + m : nullptr, i,
+                                  dt_incr, kick, dt, d2m, escaped);
                 d2max = d2m;
                 out |= escaped < 0.0;
             }
