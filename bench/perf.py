@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Every figure of the performance issue with one command:
 
-    .venv/bin/python bench/perf.py              # ~25 min on the 2-core machine; run it alone
+    .venv/bin/python bench/perf.py              # ~10 min on the 2-core machine (more the first time: four builds); run it alone
     .venv/bin/python bench/perf.py --quick      # a few minutes, fewer steps and repetitions
 
 1. Scene A against LAMMPS (bench/run_scene_a.sh: sedem 1 and 2 threads, LAMMPS 1 and 2 ranks,
