@@ -410,8 +410,8 @@ void Simulation::rebuild() {
             ++w;
         });
     }
-    // Block layout of the force pass (stepper.cpp): per-pair forces, per-row accumulators, and the
-    // late rows with their cross-block pairs in pair order.
+    // Block layout of the force pass (stepper.cpp): the block size, the late rows with their
+    // cross-block pairs, and the threads' scratch for a block's pair forces and accumulators.
     pairs_.late_rows.clear();
     pairs_.late_start.assign(1, 0);
     pairs_.late_pair.clear();
@@ -445,11 +445,12 @@ void Simulation::rebuild() {
         pairs_.block_cross[nblocks] = ncross;
         pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
-        // Per thread: force (2), torques on i and j (rotation), dissipation (energy), rounded up
-        // to whole cache lines so that threads never share one.
+        // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
+        // (energy); then the block's accumulators. Slices are a multiple of 64 B long, so two
+        // threads share at most the cache line where one slice ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
         pairs_.max_block_pairs = max_pairs;
-        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;  // whole cache lines
+        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;
         pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * B + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
         pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
