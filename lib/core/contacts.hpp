@@ -29,7 +29,7 @@ struct PairList {
     // a list-sized array would stream through memory twice per step for nothing. scratch holds
     // one slice of scratch_stride doubles per thread, sized for the largest block.
     std::vector<double> scratch;
-    std::size_t scratch_stride = 0, max_block_pairs = 0;
+    std::size_t scratch_stride = 0;
     // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
     // row the force collected so far (x and y side by side), from its own pairs, the reactions
     // of the pairs of its block and its walls, then block_rows torques (rotation). Zero between

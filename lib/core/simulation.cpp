@@ -449,7 +449,6 @@ void Simulation::rebuild() {
         // (energy); then the block's accumulators. Slices are a multiple of 64 B long, so two
         // threads share at most the cache line where one slice ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
-        pairs_.max_block_pairs = max_pairs;
         pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;
         pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * B + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);

@@ -51,6 +51,17 @@ typedef double vec2 __attribute__((vector_size(16)));
 template <std::uint32_t Mask> struct Simulation::Stepper {
     using E = Effects<Mask>;
 
+    // Where a block's pair terms sit in the thread's scratch, for a block of np pairs: forces
+    // (x, y side by side), then [torques on i, torques on j] (rotation), then [dissipation]
+    // (energy). The one definition of the layout that pair_block writes and the row sums read.
+    struct BlockTerms {
+        double *f, *ti, *tj, *diss;
+    };
+    static BlockTerms block_terms(double *scratch, std::size_t np) {
+        double *ti = scratch + 2 * np;
+        return {scratch, ti, ti + np, scratch + (E::rotation ? 4 : 2) * np};
+    }
+
     struct Reach {  // what a drift found: the largest squared displacement since the build, escapes
         double d2max = 0.0;
         int out = 0;
@@ -62,7 +73,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // vectorises (gathers of the discs' state): a pair that does not touch computes the same
     // arithmetic and is masked to zero.
     template <bool OneMaterial>
-    static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr, double *out) {
+    static void pair_block(Simulation &s, std::size_t k0, std::size_t k1, double dt_incr, BlockTerms out) {
         const ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
         const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
@@ -72,10 +83,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double *__restrict omega = p.omega.data();
         const std::int32_t *__restrict mat = p.material.data();
         const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
-        const std::size_t np = k1 - k0;
         double *__restrict xs = pl.xs.data();
-        double *__restrict pf = out, *__restrict pti = out + 2 * np;
-        double *__restrict ptj = pti + np, *__restrict pdiss = out + (E::rotation ? 4 : 2) * np;
+        double *__restrict pf = out.f, *__restrict pti = out.ti, *__restrict ptj = out.tj, *__restrict pdiss = out.diss;
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
         const ContactParams one = table[0];
@@ -264,27 +273,26 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         {
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
-            double *const block_acc = scratch + pl.scratch_acc;
-            double *const block_acc_t = E::rotation ? block_acc + 2 * B : nullptr;
+            // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
+            double *__restrict acc = scratch + pl.scratch_acc;
+            double *__restrict acc_t = E::rotation ? acc + 2 * B : nullptr;
+            vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
                 const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
                 const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
-                // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
-                double *__restrict acc = block_acc, *__restrict acc_t = block_acc_t;
-                vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
-                if (nmat == 1) pair_block<true>(s, k0, k1, dt_incr, scratch);
-                else pair_block<false>(s, k0, k1, dt_incr, scratch);
+                const BlockTerms terms = block_terms(scratch, np);
+                if (nmat == 1) pair_block<true>(s, k0, k1, dt_incr, terms);
+                else pair_block<false>(s, k0, k1, dt_incr, terms);
                 // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
                 //    its force to its row and its reaction to its partner if the partner is in
                 //    this block; else the partner is late and the force is kept for it (below). A
                 //    loop per row would mispredict at the end of every row.
                 {
-                    const vec2 *__restrict f2 = reinterpret_cast<const vec2 *>(scratch);
-                    const double *__restrict bti = scratch + 2 * np, *__restrict btj = bti + np;
-                    const double *__restrict bdiss = scratch + (E::rotation ? 4 : 2) * np;
+                    const vec2 *__restrict f2 = reinterpret_cast<const vec2 *>(terms.f);
+                    const double *__restrict bti = terms.ti, *__restrict btj = terms.tj, *__restrict bdiss = terms.diss;
                     std::uint32_t c = block_cross[b];
                     for (std::size_t m = 0; m < np; ++m) {
                         const std::size_t k = k0 + m;
