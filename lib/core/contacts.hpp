@@ -3,20 +3,29 @@
 // discs (Newton's third law); the block layout below keeps the parallel pass free of races and its
 // sums in an order that does not depend on the thread count.
 #pragma once
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace sedem {
 
 struct PairList {
-    // Rows (discs) are swept in fixed blocks of block_rows; see stepper.cpp for why a row can be
-    // finished in place and what makes a row "late". Blocks of 2,048 rows, or of 1,024 below
+    // Rows (discs) are swept in blocks of block_rows; see stepper.cpp for why a row can be
+    // finished in place and what makes a row "late". About 2,048 rows a block, or 1,024 below
     // 16,384 discs, so that a small pile still has enough blocks to share between threads (a
-    // smaller block has more late rows: 1,024 costs Scene A 7%). The size depends on the number
-    // of discs only, never on the threads, so the sums run in the same order on any team.
+    // smaller block has more late rows: 1,024 costs Scene A 7%). The blocks are of equal size
+    // (rounded up to 8 rows) and, when there are several, an even number of them: a thread takes
+    // whole blocks, and 3 blocks on 2 threads (or 11 of 1,024 rows and a remainder) left one
+    // thread idle for up to a third of every pass. The size depends on the number of discs only,
+    // never on the threads, so the sums run in the same order on any team.
     static constexpr std::uint32_t small_block_rows = 1024, large_block_rows = 2048;
     static std::uint32_t block_rows_for(std::size_t n) {
-        return n < 8u * large_block_rows ? small_block_rows : large_block_rows;
+        const std::size_t target = n < 8u * large_block_rows ? small_block_rows : large_block_rows;
+        std::size_t blocks = (n + target - 1) / target;
+        if (blocks > 1 && blocks % 2 != 0) ++blocks;
+        const std::size_t rows = blocks > 0 ? (n + blocks - 1) / blocks : target;
+        return static_cast<std::uint32_t>(std::max<std::size_t>(8, (rows + 7) / 8 * 8));
     }
     std::uint32_t block_rows = large_block_rows;  // of the current list
 

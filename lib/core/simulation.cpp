@@ -280,8 +280,28 @@ void Simulation::snapshot_history() {
 }
 
 void Simulation::rebuild() {
-    // 1. The history of live contacts, keyed by disc ids (rows are about to change).
-    snapshot_history();
+    // 1. The history of live contacts. When the lists still match the rows (the rebuilds the
+    //    stepper asks for, thousands in a delta run), the old lists themselves carry it: each new
+    //    pair finds its old one through the old rows of its discs, among the few partners of one
+    //    old row. Otherwise (discs were added or removed since the last build) it was keyed by
+    //    disc ids in snapshot_history, and is found by a binary search. Both give the same lists.
+    const bool by_row = lists_valid_;
+    std::vector<std::uint32_t> old_start, old_j, old_wstart, old_wseg;
+    std::vector<double> old_xs, old_wxs;
+    std::vector<std::int8_t> old_wside;
+    std::vector<std::uint32_t> origin;  // by_row: the old row of each row
+    if (by_row) {
+        old_start.swap(pairs_.start); old_j.swap(pairs_.j); old_xs.swap(pairs_.xs);
+        old_wstart.swap(walls_.start); old_wseg.swap(walls_.segment);
+        old_wxs.swap(walls_.xs); old_wside.swap(walls_.side);
+        hist_pairs_.clear();
+        hist_walls_.clear();
+        lists_valid_ = false;
+        origin.resize(p_.size());
+        std::iota(origin.begin(), origin.end(), 0u);
+    } else {
+        snapshot_history();
+    }
     const std::vector<PairHistory> &old_pairs = hist_pairs_;
     const std::vector<WallHistory> &old_walls = hist_walls_;
 
@@ -307,7 +327,15 @@ void Simulation::rebuild() {
                 if (p_.energy) dissipated_removed_ += p_.dissipated[i];
             }
         }
-        if (any) lost_ += p_.compact(keep);
+        if (any) {
+            lost_ += p_.compact(keep);
+            if (by_row) {
+                std::size_t w = 0;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (keep[i]) origin[w++] = static_cast<std::uint32_t>(i);
+                origin.resize(w);
+            }
+        }
     }
     const std::size_t n = p_.size();
 
@@ -367,6 +395,11 @@ void Simulation::rebuild() {
         std::vector<std::uint32_t> order(n), fill(cell_start.begin(), cell_start.end() - 1);
         for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
         p_.permute(order);
+        if (by_row) {
+            std::vector<std::uint32_t> moved(n);
+            for (std::size_t k = 0; k < n; ++k) moved[k] = origin[order[k]];
+            origin.swap(moved);
+        }
     }
 
     // 5. Half pair list: count, prefix, fill (rows in cell order, so i's partners are scanned in a
@@ -487,6 +520,7 @@ void Simulation::rebuild() {
             const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
             return dx * dx + dy * dy < R * R;
         };
+        std::vector<std::uint32_t> live;
         auto wscan = [&](std::size_t i, auto &&emit) {
             const std::size_t c = cell_y(y[i]) * nx + cell_x(x[i]);
             for (std::uint32_t e = seg_start[c]; e < seg_start[c + 1]; ++e)
@@ -494,6 +528,15 @@ void Simulation::rebuild() {
             // A live contact stays a candidate however far the disc moved in one step: its side
             // memory is what stops a fast disc tunnelling through. (Every segment within range
             // is already in this cell's list, so these are never emitted twice.)
+            if (by_row) {  // the old row's live contacts, in segment order as the id path gives them
+                live.clear();
+                const std::uint32_t o = origin[i];
+                for (std::uint32_t w = old_wstart[o]; w < old_wstart[o + 1]; ++w)
+                    if (old_wside[w] != 0 && !in_range(i, old_wseg[w])) live.push_back(old_wseg[w]);
+                std::sort(live.begin(), live.end());
+                for (std::uint32_t sgi : live) emit(sgi);
+                return;
+            }
             auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallHistory{p_.id[i], 0, 0.0, 0});
             for (; it != old_walls.end() && it->id == p_.id[i]; ++it)
                 if (!in_range(i, it->seg)) emit(it->seg);
@@ -516,6 +559,31 @@ void Simulation::rebuild() {
         if (walls_.start[i + 1] > walls_.start[i]) walls_.rows.push_back(static_cast<std::uint32_t>(i));
 
     // 7. Carry contact history over to the new lists.
+    if (by_row) {
+#pragma omp parallel for num_threads(team(sn)) schedule(static)
+        for (std::int64_t ii = 0; ii < sn; ++ii) {
+            const std::uint32_t a = origin[static_cast<std::size_t>(ii)];
+            for (std::uint32_t k = pairs_.start[ii]; k < pairs_.start[ii + 1]; ++k) {
+                const std::uint32_t b = origin[pairs_.j[k]];
+                const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+                for (std::uint32_t e = old_start[lo]; e < old_start[lo + 1]; ++e)
+                    if (old_j[e] == hi) {
+                        pairs_.xs[k] = old_xs[e];
+                        break;
+                    }
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t o = origin[i];
+            for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
+                for (std::uint32_t e = old_wstart[o]; e < old_wstart[o + 1]; ++e)
+                    if (old_wseg[e] == walls_.segment[w] && old_wside[e] != 0) {
+                        walls_.xs[w] = old_wxs[e];
+                        walls_.side[w] = old_wside[e];
+                        break;
+                    }
+        }
+    }
     if (!old_pairs.empty())
         for (std::size_t k = 0; k < npairs; ++k) {
             const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
@@ -627,12 +695,14 @@ bool Simulation::check_state(double speed_ref, Instability &f) const {
         const double g = std::hypot(opt_.gravity[0], opt_.gravity[1]);
         vlim = 10.0 * (speed_ref + std::sqrt(2.0 * g * H) + vb + 1.0);
     }
+    // Squares: std::hypot is ~20 ns a call, and the guard runs every 100 steps.
+    const double vlim2 = vlim * vlim;
     for (std::size_t i = 0; i < n; ++i) {
-        const double v = std::hypot(p_.vx[i], p_.vy[i]);
-        if (v > vlim) {
+        const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+        if (v2 > vlim2) {
             f.cause = SEDEM_INSTABILITY_SPEED;
             f.disc_id = p_.id[i];
-            f.value = v;
+            f.value = std::hypot(p_.vx[i], p_.vy[i]);  // no overflow in the report
             f.limit = vlim;
             return false;
         }

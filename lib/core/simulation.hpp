@@ -86,6 +86,7 @@ public:
     void advance(double duration);
     double time() const { return time_; }
     std::uint64_t step_count() const { return steps_; }
+    std::uint64_t rebuild_count() const { return rebuilds_; }  // neighbour-list rebuilds so far
 
     // Diagnostics of the current state; builds the neighbour lists first if rows changed since
     // (a cache: reordering rows is not observable through any query).
@@ -102,6 +103,9 @@ public:
     static std::uint32_t compiled_effects();
 
 private:
+    // tests/unit/test_neighbours.cpp drives the two ways of carrying contact history through a
+    // rebuild directly, to check that they give the same lists.
+    friend struct RebuildProbe;
     double mass_min() const;
     double stiffness_bound() const;  // max(K_n, c K_s) over materials, c = 3 with rotation
     double limit_for(double m_min, double k) const;

@@ -1,7 +1,8 @@
 // The stepping loop: velocity Verlet, compiled once per effect combination.
 //
-// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (2,048, or 1,024
-// below 16,384 discs; a thread takes whole blocks). For each block:
+// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (about 2,048, or
+// 1,024 below 16,384 discs, of equal size and an even number of them; a thread takes whole
+// blocks). For each block:
 //   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
 //                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
 //                    [+ torques, dissipation]; written to the sweeping thread's scratch

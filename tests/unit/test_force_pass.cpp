@@ -44,7 +44,7 @@ std::vector<Disc> falling(std::size_t n) {
 // K_n (r - y). The pass must give exactly that sum for every disc, wherever the blocks cut, to
 // within rounding (1e-9 of the largest force).
 TEST(ForcePass, MatchesABruteForceSumAcrossBlocks) {
-    const std::size_t n = 6000;  // six blocks of 1,024 rows
+    const std::size_t n = 6000;  // six blocks of 1,000 rows
     ASSERT_GT(n, 2u * PairList::block_rows_for(n));
     const std::vector<Disc> discs = scattered(n);
     const double kn = 1e7, g = -9.81;

@@ -110,6 +110,78 @@ TEST(Neighbours, ContactHistorySurvivesRebuild) {
     EXPECT_NEAR(rebuilt.second, plain.second, 1e-12);
 }
 
+namespace sedem {
+// The private rebuild paths: by rows (the lists still match the rows; the stepper's rebuilds) and
+// by disc ids (taken as if discs had been added or removed).
+struct RebuildProbe {
+    static void by_rows(Simulation &s) { s.rebuild(); }
+    static void by_ids(Simulation &s) {
+        s.snapshot_history();
+        s.rebuild();
+    }
+    static void move(Simulation &s, std::size_t row, double x) { s.p_.x[row] = x; }
+    static bool lists_match_rows(const Simulation &s) { return s.lists_valid_; }
+    static const PairList &pairs(const Simulation &s) { return s.pairs_; }
+    static const WallList &walls(const Simulation &s) { return s.walls_; }
+};
+}  // namespace sedem
+
+// A rebuild carries every live spring's history by the old rows of the discs, or (after discs
+// were added or removed) by their ids. Both must give exactly the same lists, with discs leaving
+// the domain in that very rebuild, walls in contact and loaded frictional springs; and the run
+// goes on identically.
+TEST(Neighbours, RebuildByRowsEqualsRebuildByIds) {
+    auto make = [] {
+        SimulationOptions o = options(effect::rotation);
+        o.domain_min[0] = -60; o.domain_max[0] = 60;
+        o.domain_min[1] = -10; o.domain_max[1] = 200;
+        auto s = std::make_unique<Simulation>(o);
+        s->add_material(material(1e7, 2e6, 0.5));
+        const int b = s->add_body(0.4);
+        const double floor[8] = {-40, 30, -40, 0, 40, 0, 40, 30};  // a box open at the top
+        s->add_polyline(b, floor, 4, false);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> ur(0.8, 1.2), uj(-0.1, 0.1);
+        for (int k = 0; k < 600; ++k) add_disc(*s, -36 + 2.6 * (k % 28) + uj(rng), 1.3 + 2.6 * (k / 28), ur(rng));
+        s->step(3000);  // a settled pile, its springs loaded
+        return s;
+    };
+    auto a = make(), b = make();
+    // Two discs moved out of the box, as a drift that carries them out leaves them for the next
+    // rebuild (the stepper's own check then runs it; here the probe does).
+    const std::uint64_t lost_before = a->lost_count();
+    for (Simulation *s : {a.get(), b.get()}) {
+        RebuildProbe::move(*s, 17, -70.0);
+        RebuildProbe::move(*s, 301, 75.0);
+    }
+    ASSERT_TRUE(RebuildProbe::lists_match_rows(*a));  // so this rebuild takes the row path
+    RebuildProbe::by_rows(*a);
+    RebuildProbe::by_ids(*b);
+    EXPECT_EQ(a->lost_count(), lost_before + 2);  // removed in this very rebuild
+    EXPECT_EQ(a->lost_count(), b->lost_count());
+    const PairList &pa = RebuildProbe::pairs(*a), &pb = RebuildProbe::pairs(*b);
+    ASSERT_EQ(pa.i, pb.i);
+    ASSERT_EQ(pa.j, pb.j);
+    std::size_t live = 0;
+    for (std::size_t k = 0; k < pa.size(); ++k) {
+        EXPECT_EQ(pa.xs[k], pb.xs[k]) << "pair " << k;
+        live += pa.xs[k] != 0.0;
+    }
+    EXPECT_GT(live, 500u);  // the comparison covers loaded springs
+    const WallList &wa = RebuildProbe::walls(*a), &wb = RebuildProbe::walls(*b);
+    ASSERT_EQ(wa.start, wb.start);
+    ASSERT_EQ(wa.segment, wb.segment);
+    EXPECT_EQ(wa.xs, wb.xs);
+    EXPECT_EQ(wa.side, wb.side);
+    std::size_t wall_live = 0;
+    for (std::int8_t sd : wa.side) wall_live += sd != 0;
+    EXPECT_GT(wall_live, 20u);
+    a->step(500);
+    b->step(500);
+    EXPECT_EQ(a->particles().x, b->particles().x);
+    EXPECT_EQ(a->particles().omega, b->particles().omega);
+}
+
 // Discs that leave the domain box are removed and counted, never left as NaN.
 TEST(Neighbours, DiscsLeavingTheDomainAreRemovedAndCounted) {
     SimulationOptions o = options(0);

@@ -250,7 +250,8 @@ int main(int argc, char **argv) {
         const double duration = spec.time.duration_ka;
         std::fprintf(stderr, "sedem %s: %s, %.0f ka, output in %s/run.h5\n", sedem::version_string().c_str(),
                      scene_path.empty() ? "built-in demo" : scene_path.c_str(), duration, out_dir.c_str());
-        double next_log = 0.0;
+        double next_log = 0.0, last_el = 0.0;
+        std::uint64_t last_steps = 0, last_rebuilds = 0;
         auto progress = [&](const sedem::delta::DeltaRun &r) {
             const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double frac = r.time_ka() / duration;
@@ -262,8 +263,20 @@ int main(int argc, char **argv) {
                              filled, "##############################", w - filled, "", r.time_ka(), 100 * frac,
                              r.simulation().disc_count(), sps, hms(eta).c_str());
             } else if (r.time_ka() >= next_log - 1e-9) {
-                std::fprintf(stderr, "%8.1f ka  %5.1f%%  %zu discs  %.0f steps/s  elapsed %s  ETA %s\n", r.time_ka(),
-                             100 * frac, r.simulation().disc_count(), sps, hms(el).c_str(), hms(eta).c_str());
+                // The rate since the last line (the mean since the start hides how the cost grows
+                // with the deposit) and how often the neighbour lists were rebuilt in between.
+                const std::uint64_t steps = r.simulation().step_count(), rebuilds = r.simulation().rebuild_count();
+                const double dsteps = static_cast<double>(steps - last_steps);
+                const double rate = el > last_el ? dsteps / (el - last_el) : 0.0;
+                const double per_k = dsteps > 0 ? 1000.0 * static_cast<double>(rebuilds - last_rebuilds) / dsteps : 0.0;
+                std::fprintf(stderr,
+                             "%8.1f ka  %5.1f%%  %zu discs  %.0f steps/s (%.0f since the last line, %.2f rebuilds per "
+                             "1000 steps)  elapsed %s  ETA %s\n",
+                             r.time_ka(), 100 * frac, r.simulation().disc_count(), sps, rate, per_k, hms(el).c_str(),
+                             hms(eta).c_str());
+                last_steps = steps;
+                last_rebuilds = rebuilds;
+                last_el = el;
                 next_log += duration / 10;
             }
         };
@@ -274,6 +287,10 @@ int main(int argc, char **argv) {
                      g_stop ? "stopped" : "done", run->time_ka(), run->simulation().disc_count(),
                      static_cast<unsigned long long>(run->simulation().lost_count()),
                      static_cast<unsigned long long>(run->simulation().step_count()), hms(el).c_str());
+        const std::uint64_t nreb = run->simulation().rebuild_count();
+        std::fprintf(stderr, "neighbour lists rebuilt %llu times (every %.0f steps on average)\n",
+                     static_cast<unsigned long long>(nreb),
+                     nreb > 0 ? static_cast<double>(run->simulation().step_count()) / static_cast<double>(nreb) : 0.0);
         std::fprintf(stderr, "area supplied %.0f m^2, placed %.0f m^2, unplaced (no accommodation) %.0f m^2\n",
                      run->area_supplied_m2(), run->area_placed_m2(), run->area_unplaced_m2());
         for (const auto &p : run->packages())
