@@ -415,14 +415,17 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 #pragma omp parallel for num_threads(s.team(n)) schedule(static) reduction(max : d2max) reduction(| : out)
         for (std::int64_t ii = 0; ii < n; ++ii) {
             const std::size_t i = static_cast<std::size_t>(ii);
+            // The same arithmetic as the drift inside a pass (h (F/m), not (h F)/m), so that a run of
+            // n steps equals n runs of one step, bitwise (a host that steps one at a time gets the
+            // same result as one that asks for many).
             const double im = p.inv_mass[i];
-            const double vx = p.vx[i] + h * p.fx[i] * im;
-            const double vy = p.vy[i] + h * p.fy[i] * im;
+            const double vx = p.vx[i] + h * (p.fx[i] * im);
+            const double vy = p.vy[i] + h * (p.fy[i] * im);
             const double x = p.x[i] + dt * vx;
             const double y = p.y[i] + dt * vy;
             p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
             if constexpr (E::rotation) {
-                p.omega[i] += h * p.torque[i] * p.inv_inertia[i];
+                p.omega[i] += h * p.torque[i] * p.inv_inertia[i];  // (h tau) / I, as in a pass
                 p.angle[i] += dt * p.omega[i];
             }
             const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
