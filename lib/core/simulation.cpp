@@ -405,15 +405,19 @@ void Simulation::rebuild() {
     // 5. Half pair list: count, prefix, fill (rows in cell order, so i's partners are scanned in a
     //    fixed order and the list is the same for any thread count).
     const double *x = p_.x.data(), *y = p_.y.data(), *r = p_.radius.data();
+    // Rows are in cell order, so every row of a cell with a smaller key than i's comes before i:
+    // only i's own cell (from i on) and the neighbour cells of larger key can hold partners j > i.
     auto scan = [&](std::size_t i, auto &&emit) {
         const std::size_t cx = cell_x(x[i]), cy = cell_y(y[i]);
+        const std::size_t own = cell_key(cx, cy);
         const std::size_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, nx - 1);
         const std::size_t y0 = cy > 0 ? cy - 1 : 0, y1 = std::min(cy + 1, ny - 1);
         for (std::size_t gy = y0; gy <= y1; ++gy)
             for (std::size_t gx = x0; gx <= x1; ++gx) {
                 const std::size_t c = cell_key(gx, gy);
-                for (std::uint32_t j = cell_start[c]; j < cell_start[c + 1]; ++j) {
-                    if (j <= i) continue;
+                if (c < own) continue;
+                const std::uint32_t first = c == own ? static_cast<std::uint32_t>(i) + 1 : cell_start[c];
+                for (std::uint32_t j = first; j < cell_start[c + 1]; ++j) {
                     const double dx = x[j] - x[i], dy = y[j] - y[i], R = r[i] + r[j] + skin_;
                     if (dx * dx + dy * dy < R * R) emit(j);
                 }
