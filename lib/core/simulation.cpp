@@ -423,13 +423,26 @@ void Simulation::rebuild() {
                 }
             }
     };
+    // One scan: each thread takes a contiguous range of rows and keeps their partners in its own
+    // buffer; the buffers are then joined in row order, so the list does not depend on the team.
     std::vector<std::uint32_t> count(n + 1, 0);
     const std::int64_t sn = static_cast<std::int64_t>(n);
-#pragma omp parallel for num_threads(team(sn)) schedule(dynamic, 256)
-    for (std::int64_t ii = 0; ii < sn; ++ii) {
-        std::uint32_t c = 0;
-        scan(static_cast<std::size_t>(ii), [&](std::uint32_t) { ++c; });
-        count[ii + 1] = c;
+    const int scan_team = team(sn);
+    std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(scan_team));
+    std::vector<std::size_t> range(static_cast<std::size_t>(scan_team) + 1, n);  // thread t: rows [range[t], range[t+1])
+#pragma omp parallel num_threads(scan_team)
+    {
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+        range[t] = lo;
+        std::vector<std::uint32_t> &mine = found[t];
+        mine.reserve(4 * (hi - lo));
+        for (std::size_t i = lo; i < hi; ++i) {
+            const std::size_t before = mine.size();
+            scan(i, [&](std::uint32_t j) { mine.push_back(j); });
+            count[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+        }
     }
     for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
     const std::size_t npairs = count[n];
@@ -438,14 +451,13 @@ void Simulation::rebuild() {
     pairs_.j.resize(npairs);
     pairs_.start.assign(count.begin(), count.end());
     pairs_.xs.assign(npairs, 0.0);
-#pragma omp parallel for num_threads(team(sn)) schedule(dynamic, 256)
-    for (std::int64_t ii = 0; ii < sn; ++ii) {
-        std::uint32_t w = count[ii];
-        scan(static_cast<std::size_t>(ii), [&](std::uint32_t j) {
-            pairs_.i[w] = static_cast<std::uint32_t>(ii);
-            pairs_.j[w] = j;
-            ++w;
-        });
+#pragma omp parallel for num_threads(scan_team) schedule(static)
+    for (std::int64_t tt = 0; tt < scan_team; ++tt) {
+        const std::size_t t = static_cast<std::size_t>(tt);
+        if (found[t].empty()) continue;
+        std::copy(found[t].begin(), found[t].end(), pairs_.j.begin() + count[range[t]]);
+        for (std::size_t i = range[t]; i < range[t + 1]; ++i)
+            std::fill(pairs_.i.begin() + count[i], pairs_.i.begin() + count[i + 1], static_cast<std::uint32_t>(i));
     }
     // Block layout of the force pass (stepper.cpp): the block size, the late rows with their
     // cross-block pairs, and the threads' scratch for a block's pair forces and accumulators.
