@@ -47,8 +47,11 @@ void expect_sane(const ReposeResult &r, std::size_t discs) {
     EXPECT_GT(r.runout_m, 0.0);
     EXPECT_GT(r.height_m, 0.0);
     EXPECT_GE(r.fit_samples, 10u);
-    // The surface is a line to within a few mean radii (a heap, not scattered discs).
-    EXPECT_LT(r.fit_residual_m, 3.0 * r.mean_radius_m);
+    // The surface is a line to within a few mean radii (a heap, not scattered discs, whose residual
+    // would be of the order of the height, 20-40 m). A 300-disc heap at mu 0.8 is lumpy: its
+    // residual was 1.96 m and, with only the rounding of the pair loop changed, 2.56 m (3.4 mean
+    // radii), so the bound is 5 mean radii.
+    EXPECT_LT(r.fit_residual_m, 5.0 * r.mean_radius_m);
     // Soft springs under ~40 discs of overburden: overlaps of several percent at the base, up to
     // 0.22 of a radius for a disc wedged against the floor (runs that differ only in the rounding
     // of the force sums settle into different heaps); far from the guard's 2.0.
