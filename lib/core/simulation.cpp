@@ -402,8 +402,8 @@ void Simulation::rebuild() {
         }
     }
 
-    // 5. Half pair list: count, prefix, fill (rows in cell order, so i's partners are scanned in a
-    //    fixed order and the list is the same for any thread count).
+    // 5. Half pair list (rows in cell order, so i's partners are scanned in a fixed order and the
+    //    list is the same for any thread count).
     const double *x = p_.x.data(), *y = p_.y.data(), *r = p_.radius.data();
     // Rows are in cell order, so every row of a cell with a smaller key than i's comes before i:
     // only i's own cell (from i on) and the neighbour cells of larger key can hold partners j > i.

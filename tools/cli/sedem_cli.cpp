@@ -270,8 +270,8 @@ int main(int argc, char **argv) {
                 const double rate = el > last_el ? dsteps / (el - last_el) : 0.0;
                 const double per_k = dsteps > 0 ? 1000.0 * static_cast<double>(rebuilds - last_rebuilds) / dsteps : 0.0;
                 std::fprintf(stderr,
-                             "%8.1f ka  %5.1f%%  %zu discs  %.0f steps/s (%.0f since the last line, %.2f rebuilds per "
-                             "1000 steps)  elapsed %s  ETA %s\n",
+                             "%8.1f ka  %5.1f%%  %zu discs  %.0f steps/s overall (%.0f since the last line, %.2f "
+                             "rebuilds per 1000 steps)  elapsed %s  ETA %s\n",
                              r.time_ka(), 100 * frac, r.simulation().disc_count(), sps, rate, per_k, hms(el).c_str(),
                              hms(eta).c_str());
                 last_steps = steps;
