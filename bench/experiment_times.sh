@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Wall and CPU time of one experiment scene, appended to bench/results/experiment_times.csv:
 #   bench/experiment_times.sh SCENE THREADS [TIME_STEP_FACTOR]
-#   e.g. bench/experiment_times.sh exp1_footwall_fault 2 0.5     (paper scale, ~1 h)
+#   e.g. bench/experiment_times.sh exp1_footwall_fault 2 0.5     (paper scale, ~19 min on 2 cores)
 #        bench/experiment_times.sh exp3_half_resolution 2          (the scene's own factor)
 # SCENE is a file of examples/scenes without .yaml. With a factor, the run uses a copy of the
 # scene with time.time_step_safety replaced (the accuracy study, docs/accuracy-cost.md, says which
