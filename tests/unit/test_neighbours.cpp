@@ -189,32 +189,32 @@ TEST(Neighbours, RebuildByRowsEqualsRebuildByIds) {
 // update gets the state of a host asking for many.)
 TEST(Neighbours, RunOfNStepsEqualsNRunsOfOneStep) {
     for (std::uint32_t eff : {0u, effect::rotation | effect::viscous_damping}) {
-    auto make = [eff] {
-        SimulationOptions o = options(eff, 0.0, (eff & effect::viscous_damping) ? 5.0 : 0.0);
-        o.guard_interval_steps = 0;  // one run of 8,000 steps (the guard would cut it into runs of 100)
-        auto s = std::make_unique<Simulation>(o);
-        s->add_material(material(1e7, 2e6, 0.5));
-        const int b = s->add_body(0.4);
-        const double box[8] = {-30, 0, 30, 0, 30, 60, -30, 60};
-        s->add_polyline(b, box, 4, true);
-        std::mt19937 rng(9);
-        std::uniform_real_distribution<double> ur(0.8, 1.2), uv(-1.0, 1.0);
-        for (int k = 0; k < 300; ++k) {
-            const double x = -27 + 2.7 * (k % 20), y = 2 + 3.5 * (k / 20);
-            add_disc(*s, x, y, ur(rng), 0, uv(rng), uv(rng));
-        }
-        return s;
-    };
-    auto single = make(), run = make();
-    const int steps = 8000;
-    for (int k = 0; k < steps; ++k) single->step(1);
-    run->step(steps);
-    // ~0.2 m to travel before a rebuild at up to ~1.4 m/s and dt ~2.6 ms: dozens of steps each
-    EXPECT_GT(single->rebuild_count(), 40u);
-    EXPECT_EQ(run->rebuild_count(), single->rebuild_count());
-    EXPECT_EQ(run->particles().x, single->particles().x);
-    EXPECT_EQ(run->particles().vy, single->particles().vy);
-    if (eff & effect::rotation) EXPECT_EQ(run->particles().omega, single->particles().omega);
+        auto make = [eff] {
+            SimulationOptions o = options(eff, 0.0, (eff & effect::viscous_damping) ? 5.0 : 0.0);
+            o.guard_interval_steps = 0;  // one run of 8,000 steps (the guard would cut it into runs of 100)
+            auto s = std::make_unique<Simulation>(o);
+            s->add_material(material(1e7, 2e6, 0.5));
+            const int b = s->add_body(0.4);
+            const double box[8] = {-30, 0, 30, 0, 30, 60, -30, 60};
+            s->add_polyline(b, box, 4, true);
+            std::mt19937 rng(9);
+            std::uniform_real_distribution<double> ur(0.8, 1.2), uv(-1.0, 1.0);
+            for (int k = 0; k < 300; ++k) {
+                const double x = -27 + 2.7 * (k % 20), y = 2 + 3.5 * (k / 20);
+                add_disc(*s, x, y, ur(rng), 0, uv(rng), uv(rng));
+            }
+            return s;
+        };
+        auto single = make(), run = make();
+        const int steps = 8000;
+        for (int k = 0; k < steps; ++k) single->step(1);
+        run->step(steps);
+        // ~0.2 m to travel before a rebuild at up to ~1.4 m/s and dt ~2.6 ms: dozens of steps each
+        EXPECT_GT(single->rebuild_count(), 40u);
+        EXPECT_EQ(run->rebuild_count(), single->rebuild_count());
+        EXPECT_EQ(run->particles().x, single->particles().x);
+        EXPECT_EQ(run->particles().vy, single->particles().vy);
+        if (eff & effect::rotation) EXPECT_EQ(run->particles().omega, single->particles().omega);
     }
 }
 
