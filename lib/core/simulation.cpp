@@ -711,7 +711,7 @@ bool Simulation::check_state(double speed_ref, Instability &f) const {
         const double g = std::hypot(opt_.gravity[0], opt_.gravity[1]);
         vlim = 10.0 * (speed_ref + std::sqrt(2.0 * g * H) + vb + 1.0);
     }
-    // Squares: std::hypot is ~20 ns a call, and the guard runs every 100 steps.
+    // Squares: std::hypot costs 4-11 ns a call here against ~1 ns, and the guard runs every 100 steps.
     const double vlim2 = vlim * vlim;
     for (std::size_t i = 0; i < n; ++i) {
         const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
