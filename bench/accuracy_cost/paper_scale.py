@@ -1,0 +1,170 @@
+"""Is a time-step factor converged over the whole paper-scale Exp 1 (500 ka), not only its first 50 ka?
+
+    .venv/bin/python bench/accuracy_cost/paper_scale.py [--base 0.5] [--factors 0.8] [--seeds 1,2,3]
+                                                        [--jobs 2] [--work out/paper_scale]
+
+study.py decides convergence on the first 50 ka of Exp 1, where the front is a few packages high.
+This script runs the whole scene (examples/scenes/exp1_footwall_fault.yaml, snapshots at 100, 200,
+300, 400 and 500 ka) at the base factor with every seed, and at each other factor with seed 1, one
+thread per run. At every snapshot it measures the seed-1 base run against
+
+  * the other seeds at the base factor: the seed-to-seed spread (mean of |deviation|), what DEM's
+    chaos alone makes of the same delta;
+  * each other factor with seed 1: its deviation.
+
+A factor is converged at a snapshot when its deviation is no larger than the spread, measure by
+measure (the surface-profile RMS, the toe, the brink position and height, the foreset dip), the
+criterion of docs/accuracy-cost.md.
+
+Runs are kept in WORK/f<factor>-s<seed>/ and a run whose run.h5 holds the 500 ka snapshot is not
+repeated (delete the folder to redo it); WORK/<run>/commit names the build that made it. Each run
+takes 20-40 CPU minutes. Writes bench/results/paper_scale-<stamp>.{csv,md}.
+"""
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import csv
+import datetime as dt
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+from compare_profiles import profile  # noqa: E402
+from study import CLI, FULL, set_key  # noqa: E402
+
+import h5py  # noqa: E402
+
+OUTPUTS_KA = (100, 200, 300, 400, 500)
+MEASURES = ("profile_rms_m", "toe_m", "brink_x_m", "brink_z_m", "dip_deg")
+
+
+def run_dir(work: str, factor: float, seed: int) -> str:
+    return os.path.join(work, f"f{factor:g}-s{seed}")
+
+
+def complete(d: str) -> bool:
+    try:
+        with h5py.File(os.path.join(d, "run.h5"), "r") as f:
+            return any(abs(float(g.attrs["time_ka"]) - OUTPUTS_KA[-1]) < 1e-6 for g in f["snapshots"].values())
+    except (OSError, KeyError):
+        return False
+
+
+def run_one(work: str, factor: float, seed: int) -> str:
+    d = run_dir(work, factor, seed)
+    if complete(d):
+        return d
+    os.makedirs(d, exist_ok=True)
+    t = open(FULL).read()
+    t = set_key(t, "time", "time_step_safety", f"{factor:g}")
+    t = set_key(t, "time", "output_ka", "[" + ", ".join(str(o) for o in OUTPUTS_KA) + "]")
+    t = set_key(t, None, "seed", str(seed))
+    with open(os.path.join(d, "scene.yaml"), "w") as f:
+        f.write(t)
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    with open(os.path.join(d, "commit"), "w") as f:
+        f.write((commit or "unknown") + "\n")
+    with open(os.path.join(d, "log.txt"), "w") as log:
+        r = subprocess.run([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", "1"],
+                           stdout=log, stderr=subprocess.STDOUT,
+                           env={**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "passive"})
+    if r.returncode != 0 or not complete(d):
+        raise RuntimeError(f"run f{factor:g} s{seed} failed; see {d}/log.txt")
+    return d
+
+
+def snapshots(d: str):
+    """{time_ka: (x, z, radius, front attrs)} of a run."""
+    out = {}
+    with h5py.File(os.path.join(d, "run.h5"), "r") as f:
+        for g in f["snapshots"].values():
+            t = round(float(g.attrs["time_ka"]), 6)
+            front = {k: float(v) for k, v in g["front"].attrs.items()} if "front" in g else {}
+            out[t] = (g["x"][...], g["z"][...], g["radius"][...], front)
+    return out
+
+
+def deviation(s, ref):
+    """Measures of state s against ref (as study.py, plus the brink height)."""
+    lo = min(np.min(s[0] - s[2]), np.min(ref[0] - ref[2]))
+    hi = max(np.max(s[0] + s[2]), np.max(ref[0] + ref[2]))
+    grid = np.arange(lo, hi, 5.0)
+    z, zr = profile(s[0], s[1], s[2], grid), profile(ref[0], ref[1], ref[2], grid)
+    both = ~(np.isnan(z) & np.isnan(zr))
+    diff = np.nan_to_num(z[both], nan=-80.0) - np.nan_to_num(zr[both], nan=-80.0)
+    f, fr = s[3], ref[3]
+    return {
+        "profile_rms_m": float(np.sqrt(np.mean(diff ** 2))),
+        "toe_m": float(np.max(s[0] + s[2]) - np.max(ref[0] + ref[2])),
+        "brink_x_m": f.get("brink_x_m", math.nan) - fr.get("brink_x_m", math.nan),
+        "brink_z_m": f.get("brink_z_m", math.nan) - fr.get("brink_z_m", math.nan),
+        "dip_deg": f.get("foreset_dip_deg", math.nan) - fr.get("foreset_dip_deg", math.nan),
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--base", type=float, default=0.5, help="factor whose seeds give the spread (default 0.5, the draft preset)")
+    ap.add_argument("--factors", default="0.8", help="factors to test, comma-separated (default 0.8)")
+    ap.add_argument("--seeds", default="1,2,3", help="seeds at the base factor (the first is the reference)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (each on one thread)")
+    ap.add_argument("--work", default=os.path.join(ROOT, "out", "paper_scale"), help="where the runs are kept")
+    a = ap.parse_args(argv)
+    seeds = [int(s) for s in a.seeds.split(",")]
+    factors = [float(f) for f in a.factors.split(",")]
+    if len(seeds) < 2:
+        ap.error("the spread needs at least two seeds")
+    jobs = [(a.base, s) for s in seeds] + [(f, seeds[0]) for f in factors]
+    print(f"{len(jobs)} runs of Exp 1 at paper scale in {a.work} ({sum(not complete(run_dir(a.work, *j)) for j in jobs)} to do)", flush=True)
+    with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
+        for d in ex.map(lambda j: run_one(a.work, *j), jobs):
+            print(f"  have {d}", flush=True)
+
+    runs = {j: snapshots(run_dir(a.work, *j)) for j in jobs}
+    ref = runs[(a.base, seeds[0])]
+    rows = []
+    for t in OUTPUTS_KA:
+        devs = [deviation(runs[(a.base, s)][t], ref[t]) for s in seeds[1:]]
+        spread = {m: float(np.mean([abs(d[m]) for d in devs])) for m in MEASURES}
+        for s, d in zip(seeds[1:], devs):
+            rows.append(dict(time_ka=t, run=f"factor {a.base:g} seed {s}", role="seed", discs=len(runs[(a.base, s)][t][0]), **d))
+        rows.append(dict(time_ka=t, run="spread", role="spread", discs=0, **spread))
+        for f in factors:
+            d = deviation(runs[(f, seeds[0])][t], ref[t])
+            within = all(abs(d[m]) <= spread[m] for m in MEASURES if not math.isnan(d[m]))
+            rows.append(dict(time_ka=t, run=f"factor {f:g} seed {seeds[0]}", role="within" if within else "outside",
+                             discs=len(runs[(f, seeds[0])][t][0]), **d))
+
+    stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
+    base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")
+    with open(base + ".csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    commits = {j: open(os.path.join(run_dir(a.work, *j), "commit")).read().strip()
+               if os.path.exists(os.path.join(run_dir(a.work, *j), "commit")) else "unknown" for j in jobs}
+    lines = [f"Exp 1 at paper scale (500 ka), one thread per run; reference: factor {a.base:g} seed {seeds[0]}. "
+             "Deviation from the reference at each snapshot; the spread is the mean |deviation| of the other seeds.",
+             "", "| ka | run | discs | profile RMS (m) | toe (m) | brink x (m) | brink z (m) | dip (deg) | within spread |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        mark = {"within": "yes", "outside": "no"}.get(r["role"], "")
+        sign = "" if r["role"] == "spread" else "+"
+        lines.append(f"| {r['time_ka']} | {r['run']} | {r['discs'] or ''} | {r['profile_rms_m']:.1f} | {r['toe_m']:{sign}.0f} | "
+                     f"{r['brink_x_m']:{sign}.0f} | {r['brink_z_m']:{sign}.1f} | {r['dip_deg']:{sign}.1f} | {mark} |")
+    lines += ["", "Builds: " + ", ".join(f"factor {f:g} seed {s}: {c}" for (f, s), c in commits.items()) + "."]
+    open(base + ".md", "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    print(f"wrote {base}.csv, .md")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
