@@ -157,6 +157,36 @@ TEST(HardCases, GuardStopsAForcedInstability) {
     EXPECT_LT(std::fabs(s.particles().x[0]), r);  // still between the walls
 }
 
+// The guard's overlap limit is a ratio to the smaller radius, exact at the limit: two discs (radii
+// 1 and 2 m, limit 0.5) placed 1e-9 m on either side of the distance 2.5 m where their overlap is
+// half the smaller radius. The start is refused just inside it, naming the pair, and accepted
+// just outside. (The check tests squared distances first; this pins that shortcut to the ratio.)
+TEST(HardCases, GuardOverlapLimitIsExact) {
+    for (double off : {-1e-9, 1e-9}) {
+        SimulationOptions o = options(0, 0.0);
+        o.guard_max_overlap_ratio = 0.5;
+        Simulation s(o);
+        s.add_material(material(1e7, 0.0, 0.0));
+        const std::uint64_t a = add_disc(s, 0.0, 0.0, 1.0), b = add_disc(s, 2.5 + off, 0.0, 2.0);
+        if (off < 0) {
+            try {
+                s.step(1);
+                FAIL() << "an overlap of more than half the smaller radius was accepted";
+            } catch (const Error &e) {
+                EXPECT_EQ(e.status, SEDEM_ERR_INSTABILITY);
+                const Instability &f = s.instability();
+                EXPECT_EQ(f.cause, SEDEM_INSTABILITY_OVERLAP);
+                EXPECT_EQ(f.disc_id, std::min(a, b));
+                EXPECT_EQ(f.other_id, std::max(a, b));
+                EXPECT_GT(f.value, 0.5);
+                EXPECT_LT(f.value, 0.5 + 1e-8);
+            }
+        } else {
+            EXPECT_NO_THROW(s.step(1));
+        }
+    }
+}
+
 // A 2,000-disc deposit on a frictionless base tilted 17 degrees (the paper's Exp 3 hanging wall at
 // the end of its tilt), 600 m long, closed by a 200 m end wall: the deposit slides down, piles
 // against the wall and comes to rest without a disc lost through the base, the wall or the
