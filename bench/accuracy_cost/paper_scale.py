@@ -114,6 +114,7 @@ def main(argv=None) -> int:
     ap.add_argument("--base", type=float, default=0.5, help="factor whose seeds give the spread (default 0.5, the draft preset)")
     ap.add_argument("--factors", default="0.8", help="factors to test, comma-separated (default 0.8)")
     ap.add_argument("--seeds", default="1,2,3", help="seeds at the base factor (the first is the reference)")
+    ap.add_argument("--factor-seeds", default="1", help="seeds at each tested factor (default 1; several give an ensemble comparison)")
     ap.add_argument("--jobs", type=int, default=2, help="runs at a time (each on one thread)")
     ap.add_argument("--work", default=os.path.join(ROOT, "out", "paper_scale"), help="where the runs are kept")
     a = ap.parse_args(argv)
@@ -121,7 +122,8 @@ def main(argv=None) -> int:
     factors = [float(f) for f in a.factors.split(",")]
     if len(seeds) < 2:
         ap.error("the spread needs at least two seeds")
-    jobs = [(a.base, s) for s in seeds] + [(f, seeds[0]) for f in factors]
+    fseeds = [int(s) for s in a.factor_seeds.split(",")]
+    jobs = [(a.base, s) for s in seeds] + [(f, s) for f in factors for s in fseeds]
     print(f"{len(jobs)} runs of Exp 1 at paper scale in {a.work} ({sum(not complete(run_dir(a.work, *j)) for j in jobs)} to do)", flush=True)
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         for d in ex.map(lambda j: run_one(a.work, *j), jobs):
@@ -142,6 +144,36 @@ def main(argv=None) -> int:
             rows.append(dict(time_ka=t, run=f"factor {f:g} seed {seeds[0]}", role="within" if within else "outside",
                              discs=len(runs[(f, seeds[0])][t][0]), **d))
 
+    # Ensembles: with several seeds at a factor, is its delta distributed as the base factor's?
+    # Mean |deviation| over the pairs across the two ensembles against the pairs within them; and
+    # the rank of that difference among every split of the pooled runs into two groups of the
+    # same sizes (rank 1: no other split separates the runs as well; with 3 + 3 runs there are 10
+    # splits, so rank 1 is the strongest evidence of a shift that 6 runs can give).
+    ens_rows = []
+    if len(fseeds) > 1:
+        import itertools
+        for f in factors:
+            for t in OUTPUTS_KA:
+                pool = [runs[(a.base, s)][t] for s in seeds] + [runs[(f, s)][t] for s in fseeds]
+                npool, na = len(pool), len(seeds)
+                dev = {}
+                for p, q in itertools.combinations(range(npool), 2):
+                    dev[(p, q)] = {m: abs(v) for m, v in deviation(pool[q], pool[p]).items()}
+
+                def stat(group, m):
+                    g = set(group)
+                    cross = [d[m] for (p, q), d in dev.items() if (p in g) != (q in g)]
+                    within = [d[m] for (p, q), d in dev.items() if (p in g) == (q in g)]
+                    return float(np.mean(cross)), float(np.mean(within))
+
+                row = dict(time_ka=t, factor=f)
+                for m in MEASURES:
+                    c, w = stat(range(na), m)
+                    splits = [stat(g, m) for g in itertools.combinations(range(npool), na) if 0 in g]
+                    diffs = sorted((cc - ww for cc, ww in splits), reverse=True)
+                    row[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
+                ens_rows.append(row)
+
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")
     with open(base + ".csv", "w", newline="") as fh:
@@ -159,6 +191,14 @@ def main(argv=None) -> int:
         sign = "" if r["role"] == "spread" else "+"
         lines.append(f"| {r['time_ka']} | {r['run']} | {r['discs'] or ''} | {r['profile_rms_m']:.1f} | {r['toe_m']:{sign}.0f} | "
                      f"{r['brink_x_m']:{sign}.0f} | {r['brink_z_m']:{sign}.1f} | {r['dip_deg']:{sign}.1f} | {mark} |")
+    if ens_rows:
+        lines += ["", f"Ensembles: seeds {a.seeds} at factor {a.base:g} against seeds {a.factor_seeds} at each other factor. "
+                  "Per measure: mean |deviation| across the ensembles / within them, and the rank of (across - within) "
+                  "among all splits of the pooled runs (1 = the largest).", "",
+                  "| ka | factor | " + " | ".join(MEASURES) + " |", "| --- | --- | " + " | ".join("---" for _ in MEASURES) + " |"]
+        for r in ens_rows:
+            lines.append(f"| {r['time_ka']} | {r['factor']:g} | " + " | ".join(
+                f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES) + " |")
     lines += ["", "Builds: " + ", ".join(f"factor {f:g} seed {s}: {c}" for (f, s), c in commits.items()) + "."]
     open(base + ".md", "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
