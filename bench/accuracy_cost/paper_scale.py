@@ -5,16 +5,19 @@
 
 study.py decides convergence on the first 50 ka of Exp 1, where the front is a few packages high.
 This script runs the whole scene (examples/scenes/exp1_footwall_fault.yaml, snapshots at 100, 200,
-300, 400 and 500 ka) at the base factor with every seed, and at each other factor with seed 1, one
-thread per run. At every snapshot it measures the seed-1 base run against
+300, 400 and 500 ka) at the base factor with every seed, and at each other factor with the seeds of
+--factor-seeds (default: seed 1), one thread per run. At every snapshot it measures the seed-1 base
+run against
 
   * the other seeds at the base factor: the seed-to-seed spread (mean of |deviation|), what DEM's
     chaos alone makes of the same delta;
-  * each other factor with seed 1: its deviation.
+  * each run at another factor: its deviation.
 
 A factor is converged at a snapshot when its deviation is no larger than the spread, measure by
 measure (the surface-profile RMS, the toe, the brink position and height, the foreset dip), the
-criterion of docs/accuracy-cost.md.
+criterion of docs/accuracy-cost.md. With several seeds at a factor the two ensembles are also
+compared (below): whether the factor shifts the delta, rather than whether one run lands inside
+the scatter of two.
 
 Runs are kept in WORK/f<factor>-s<seed>/ and a run whose run.h5 holds the 500 ka snapshot is not
 repeated (delete the folder to redo it); WORK/<run>/commit names the build that made it. Each run
@@ -139,10 +142,11 @@ def main(argv=None) -> int:
             rows.append(dict(time_ka=t, run=f"factor {a.base:g} seed {s}", role="seed", discs=len(runs[(a.base, s)][t][0]), **d))
         rows.append(dict(time_ka=t, run="spread", role="spread", discs=0, **spread))
         for f in factors:
-            d = deviation(runs[(f, seeds[0])][t], ref[t])
-            within = all(abs(d[m]) <= spread[m] for m in MEASURES if not math.isnan(d[m]))
-            rows.append(dict(time_ka=t, run=f"factor {f:g} seed {seeds[0]}", role="within" if within else "outside",
-                             discs=len(runs[(f, seeds[0])][t][0]), **d))
+            for s in fseeds:
+                d = deviation(runs[(f, s)][t], ref[t])
+                within = all(abs(d[m]) <= spread[m] for m in MEASURES if not math.isnan(d[m]))
+                rows.append(dict(time_ka=t, run=f"factor {f:g} seed {s}", role="within" if within else "outside",
+                                 discs=len(runs[(f, s)][t][0]), **d))
 
     # Ensembles: with several seeds at a factor, is its delta distributed as the base factor's?
     # Mean |deviation| over the pairs across the two ensembles against the pairs within them; and
