@@ -1,13 +1,13 @@
 """Is a time-step factor converged over the whole paper-scale Exp 1 (500 ka), not only its first 50 ka?
 
     .venv/bin/python bench/accuracy_cost/paper_scale.py [--base 0.5] [--factors 0.8] [--seeds 1,2,3]
-                                                        [--jobs 2] [--work out/paper_scale]
+                        [--factor-seeds 1] [--jobs 2] [--threads 1] [--work out/paper_scale]
 
 study.py decides convergence on the first 50 ka of Exp 1, where the front is a few packages high.
 This script runs the whole scene (examples/scenes/exp1_footwall_fault.yaml, snapshots at 100, 200,
 300, 400 and 500 ka) at the base factor with every seed, and at each other factor with the seeds of
---factor-seeds (default: seed 1), one thread per run. At every snapshot it measures the seed-1 base
-run against
+--factor-seeds (default: seed 1), one thread per run unless --threads says otherwise. At every
+snapshot it measures the seed-1 base run against
 
   * the other seeds at the base factor: the seed-to-seed spread (mean of |deviation|), what DEM's
     chaos alone makes of the same delta;
@@ -21,7 +21,7 @@ the scatter of two.
 
 Runs are kept in WORK/f<factor>-s<seed>/ and a run whose run.h5 holds the 500 ka snapshot is not
 repeated (delete the folder to redo it); WORK/<run>/commit names the build that made it. Each run
-takes 20-40 CPU minutes. Writes bench/results/paper_scale-<stamp>.{csv,md}.
+takes 20-60 CPU minutes (factor 0.8 to 0.3). Writes bench/results/paper_scale-<stamp>.{csv,md}.
 """
 from __future__ import annotations
 
@@ -60,7 +60,7 @@ def complete(d: str) -> bool:
         return False
 
 
-def run_one(work: str, factor: float, seed: int) -> str:
+def run_one(work: str, factor: float, seed: int, threads: int = 1) -> str:
     d = run_dir(work, factor, seed)
     if complete(d):
         return d
@@ -75,9 +75,9 @@ def run_one(work: str, factor: float, seed: int) -> str:
     with open(os.path.join(d, "commit"), "w") as f:
         f.write((commit or "unknown") + "\n")
     with open(os.path.join(d, "log.txt"), "w") as log:
-        r = subprocess.run([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", "1"],
+        r = subprocess.run([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", str(threads)],
                            stdout=log, stderr=subprocess.STDOUT,
-                           env={**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "passive"})
+                           env={**os.environ, "OMP_NUM_THREADS": str(threads)})
     if r.returncode != 0 or not complete(d):
         raise RuntimeError(f"run f{factor:g} s{seed} failed; see {d}/log.txt")
     return d
@@ -118,7 +118,8 @@ def main(argv=None) -> int:
     ap.add_argument("--factors", default="0.8", help="factors to test, comma-separated (default 0.8)")
     ap.add_argument("--seeds", default="1,2,3", help="seeds at the base factor (the first is the reference)")
     ap.add_argument("--factor-seeds", default="1", help="seeds at each tested factor (default 1; several give an ensemble comparison)")
-    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (each on one thread)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time")
+    ap.add_argument("--threads", type=int, default=1, help="threads per run (default 1; results do not depend on it)")
     ap.add_argument("--work", default=os.path.join(ROOT, "out", "paper_scale"), help="where the runs are kept")
     a = ap.parse_args(argv)
     seeds = [int(s) for s in a.seeds.split(",")]
@@ -129,7 +130,7 @@ def main(argv=None) -> int:
     jobs = [(a.base, s) for s in seeds] + [(f, s) for f in factors for s in fseeds]
     print(f"{len(jobs)} runs of Exp 1 at paper scale in {a.work} ({sum(not complete(run_dir(a.work, *j)) for j in jobs)} to do)", flush=True)
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        for d in ex.map(lambda j: run_one(a.work, *j), jobs):
+        for d in ex.map(lambda j: run_one(a.work, *j, a.threads), jobs):
             print(f"  have {d}", flush=True)
 
     runs = {j: snapshots(run_dir(a.work, *j)) for j in jobs}
@@ -186,7 +187,7 @@ def main(argv=None) -> int:
         w.writerows(rows)
     commits = {j: open(os.path.join(run_dir(a.work, *j), "commit")).read().strip()
                if os.path.exists(os.path.join(run_dir(a.work, *j), "commit")) else "unknown" for j in jobs}
-    lines = [f"Exp 1 at paper scale (500 ka), one thread per run; reference: factor {a.base:g} seed {seeds[0]}. "
+    lines = [f"Exp 1 at paper scale (500 ka); reference: factor {a.base:g} seed {seeds[0]}. "
              "Deviation from the reference at each snapshot; the spread is the mean |deviation| of the other seeds.",
              "", "| ka | run | discs | profile RMS (m) | toe (m) | brink x (m) | brink z (m) | dip (deg) | within spread |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
