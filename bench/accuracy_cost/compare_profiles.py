@@ -4,6 +4,7 @@ Surface profile z(x): the upper envelope of the discs, max over discs of z_c + s
 on a 5 m grid over the deposit. Deviation of a run from the reference (finest factor, seed 1): RMS
 of the profile difference where either has sediment; toe: the most seaward disc edge.
 """
+import csv
 import glob
 import os
 import sys
@@ -28,6 +29,24 @@ def profile(x, z, r, grid):
     return zs
 
 
+def profile_and_toe(s, ref, grid):
+    """Deviation of run state s = (x, z, r, ...) from ref on grid: RMS of the surface-profile
+    difference where either has sediment (no sediment counts as the basin floor, -80 m), and the
+    toe difference (m)."""
+    z, zr = profile(s[0], s[1], s[2], grid), profile(ref[0], ref[1], ref[2], grid)
+    both = ~(np.isnan(z) & np.isnan(zr))
+    diff = np.nan_to_num(z[both], nan=-80.0) - np.nan_to_num(zr[both], nan=-80.0)
+    return float(np.sqrt(np.mean(diff ** 2))), float(np.max(s[0] + s[2]) - np.max(ref[0] + ref[2]))
+
+
+def write_csv(path, rows):
+    """rows (dicts with the same keys) as a CSV file with a header."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
 def main(work, finest):
     runs = {}
     for d in sorted(glob.glob(os.path.join(work, "f*-s*"))):
@@ -41,15 +60,10 @@ def main(work, finest):
     lo = min(np.min(v[0] - v[2]) for v in runs.values())
     hi = max(np.max(v[0] + v[2]) for v in runs.values())
     grid = np.arange(lo, hi, 5.0)
-    zref = profile(*ref, grid)
     toe_ref = np.max(ref[0] + ref[2])
 
     def deviation(key):
-        z = profile(*runs[key], grid)
-        both = ~(np.isnan(z) & np.isnan(zref))
-        diff = np.nan_to_num(z[both], nan=-80.0) - np.nan_to_num(zref[both], nan=-80.0)
-        toe = np.max(runs[key][0] + runs[key][2])
-        return np.sqrt(np.mean(diff ** 2)), toe - toe_ref
+        return profile_and_toe(runs[key], ref, grid)
 
     print(f"reference: time-step factor {finest}, seed 1; {len(ref[0])} discs, toe at {toe_ref:.0f} m")
     print(f"{'factor':>7} {'seed':>4} {'discs':>6} {'wall s':>7} {'profile RMS dev (m)':>20} {'toe dev (m)':>12}")

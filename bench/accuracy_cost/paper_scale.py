@@ -27,8 +27,8 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
-import csv
 import datetime as dt
+import itertools
 import math
 import os
 import subprocess
@@ -39,7 +39,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
-from compare_profiles import profile  # noqa: E402
+from compare_profiles import profile_and_toe, write_csv  # noqa: E402
 from study import CLI, FULL, set_key  # noqa: E402
 
 import h5py  # noqa: E402
@@ -95,17 +95,14 @@ def snapshots(d: str):
 
 
 def deviation(s, ref):
-    """Measures of state s against ref (as study.py, plus the brink height)."""
+    """Measures of state s against ref (as study.py, plus the brink height), on a grid over both."""
     lo = min(np.min(s[0] - s[2]), np.min(ref[0] - ref[2]))
     hi = max(np.max(s[0] + s[2]), np.max(ref[0] + ref[2]))
-    grid = np.arange(lo, hi, 5.0)
-    z, zr = profile(s[0], s[1], s[2], grid), profile(ref[0], ref[1], ref[2], grid)
-    both = ~(np.isnan(z) & np.isnan(zr))
-    diff = np.nan_to_num(z[both], nan=-80.0) - np.nan_to_num(zr[both], nan=-80.0)
+    rms, toe = profile_and_toe(s, ref, np.arange(lo, hi, 5.0))
     f, fr = s[3], ref[3]
     return {
-        "profile_rms_m": float(np.sqrt(np.mean(diff ** 2))),
-        "toe_m": float(np.max(s[0] + s[2]) - np.max(ref[0] + ref[2])),
+        "profile_rms_m": rms,
+        "toe_m": toe,
         "brink_x_m": f.get("brink_x_m", math.nan) - fr.get("brink_x_m", math.nan),
         "brink_z_m": f.get("brink_z_m", math.nan) - fr.get("brink_z_m", math.nan),
         "dip_deg": f.get("foreset_dip_deg", math.nan) - fr.get("foreset_dip_deg", math.nan),
@@ -156,7 +153,6 @@ def main(argv=None) -> int:
     # splits, so rank 1 is the strongest evidence of a shift that 6 runs can give).
     ens_rows = []
     if len(fseeds) > 1:
-        import itertools
         for f in factors:
             for t in OUTPUTS_KA:
                 pool = [runs[(a.base, s)][t] for s in seeds] + [runs[(f, s)][t] for s in fseeds]
@@ -181,10 +177,7 @@ def main(argv=None) -> int:
 
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")
-    with open(base + ".csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(base + ".csv", rows)
     commits = {j: open(os.path.join(run_dir(a.work, *j), "commit")).read().strip()
                if os.path.exists(os.path.join(run_dir(a.work, *j), "commit")) else "unknown" for j in jobs}
     lines = [f"Exp 1 at paper scale (500 ka); reference: factor {a.base:g} seed {seeds[0]}. "

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
-import csv
 import datetime as dt
 import math
 import os
@@ -43,7 +42,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
-from compare_profiles import profile  # noqa: E402
+from compare_profiles import profile_and_toe, write_csv  # noqa: E402
 
 import h5py  # noqa: E402
 
@@ -165,16 +164,12 @@ def main(argv=None) -> int:
     hi = max(np.max(s[0] + s[2]) for s in states)
     grid = np.arange(lo, hi, 5.0)
     ref = states[0]
-    zref = profile(ref[0], ref[1], ref[2], grid)
 
     def deviation(s):
-        z = profile(s[0], s[1], s[2], grid)
-        both = ~(np.isnan(z) & np.isnan(zref))
-        diff = np.nan_to_num(z[both], nan=-80.0) - np.nan_to_num(zref[both], nan=-80.0)
-        toe = np.max(s[0] + s[2]) - np.max(ref[0] + ref[2])
+        rms, toe = profile_and_toe(s, ref, grid)
         brink = s[3].get("brink_x_m", math.nan) - ref[3].get("brink_x_m", math.nan)
         dip = s[3].get("foreset_dip_deg", math.nan) - ref[3].get("foreset_dip_deg", math.nan)
-        return float(np.sqrt(np.mean(diff ** 2))), float(toe), float(brink), float(dip)
+        return rms, toe, float(brink), float(dip)
 
     rows = []
     for i, (knob, label, _, _) in enumerate(specs):
@@ -188,10 +183,7 @@ def main(argv=None) -> int:
 
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"accuracy_cost-{stamp}")
-    with open(base + ".csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(base + ".csv", rows)
     lines = [f"Exp 1 (paper scale), first {duration:g} ka, one thread per run (CPU seconds); "
              f"reference: time-step factor 0.1, seed 1 ({rows[0]['discs']} discs).",
              "", "| knob | level | discs | CPU (s) | cost / standard | profile RMS (m) | toe (m) | brink (m) | dip (deg) | within spread |",

@@ -682,12 +682,13 @@ bool Simulation::check_state(double speed_ref, Instability &f) const {
         const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
         const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
         const double d2 = dx * dx + dy * dy, rmin = std::min(p_.radius[i], p_.radius[j]);
+        const double R = p_.radius[i] + p_.radius[j];
         // The overlap exceeds lim rmin only if the distance is below R - lim rmin: squares first
         // (with a margin for rounding; no square root or division for the pairs that pass), the
         // exact ratio only for the rest. The guard's check runs on the main thread alone.
-        const double cut = (p_.radius[i] + p_.radius[j] - lim * rmin) * (1.0 + 1e-9);
+        const double cut = (R - lim * rmin) * (1.0 + 1e-9);
         if (!(cut > 0.0 && d2 < cut * cut)) continue;
-        const double ratio = (p_.radius[i] + p_.radius[j] - std::sqrt(d2)) / rmin;
+        const double ratio = (R - std::sqrt(d2)) / rmin;
         if (ratio > lim) {
             f.cause = SEDEM_INSTABILITY_OVERLAP;
             f.disc_id = std::min(p_.id[i], p_.id[j]);
