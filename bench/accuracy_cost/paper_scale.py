@@ -21,7 +21,7 @@ the scatter of two.
 
 Runs are kept in WORK/f<factor>-s<seed>/ and a run whose run.h5 holds the 500 ka snapshot is not
 repeated (delete the folder to redo it); WORK/<run>/commit names the build that made it. Each run
-takes 20-60 CPU minutes (factor 0.8 to 0.3). Writes bench/results/paper_scale-<stamp>.{csv,md}.
+takes 20-60 CPU minutes (factor 0.8 to 0.3). Writes bench/results/paper_scale-<stamp>.{csv,md} (and -ensembles.csv with several seeds at a factor).
 """
 from __future__ import annotations
 
@@ -178,6 +178,10 @@ def main(argv=None) -> int:
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")
     write_csv(base + ".csv", rows)
+    if ens_rows:  # one row per snapshot, factor and measure
+        write_csv(base + "-ensembles.csv", [
+            dict(time_ka=r["time_ka"], factor=r["factor"], measure=m, across=r[m][0], within=r[m][1],
+                 rank=r[m][2], splits=r[m][3]) for r in ens_rows for m in MEASURES])
     commits = {j: open(os.path.join(run_dir(a.work, *j), "commit")).read().strip()
                if os.path.exists(os.path.join(run_dir(a.work, *j), "commit")) else "unknown" for j in jobs}
     lines = [f"Exp 1 at paper scale (500 ka); reference: factor {a.base:g} seed {seeds[0]}. "
@@ -200,7 +204,7 @@ def main(argv=None) -> int:
     lines += ["", "Builds: " + ", ".join(f"factor {f:g} seed {s}: {c}" for (f, s), c in commits.items()) + "."]
     open(base + ".md", "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
-    print(f"wrote {base}.csv, .md")
+    print(f"wrote {base}.csv{', -ensembles.csv' if ens_rows else ''}, .md")
     return 0
 
 
