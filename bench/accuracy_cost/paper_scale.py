@@ -175,13 +175,45 @@ def main(argv=None) -> int:
                     row[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
                 ens_rows.append(row)
 
+    # All factors at once (with two or more tested factors, each with several seeds): is the delta
+    # grouped by factor at all? The same statistic over the partition of the pooled runs by factor,
+    # ranked among every partition into groups of the same sizes (9 runs in 3 groups of 3: 280). A
+    # pairwise split can single out one ensemble whose seeds happen to agree closely; this cannot.
+    pooled_rows = []
+    if len(fseeds) > 1 and len(factors) > 1:
+        labels = [a.base] * len(seeds) + [f for f in factors for _ in fseeds]
+        keys = [(a.base, s) for s in seeds] + [(f, s) for f in factors for s in fseeds]
+        sizes = [len(seeds)] + [len(fseeds)] * len(factors)
+        parts = set()
+        for perm in set(itertools.permutations(sum(([g] * n for g, n in enumerate(sizes)), []))):
+            groups = frozenset(frozenset(i for i, g in enumerate(perm) if g == k) for k in range(len(sizes)))
+            parts.add(groups)
+        for t in OUTPUTS_KA:
+            pool = [runs[k][t] for k in keys]
+            dev = {(p, q): {m: abs(v) for m, v in deviation(pool[q], pool[p]).items()}
+                   for p, q in itertools.combinations(range(len(pool)), 2)}
+
+            def gap(groups, m):
+                where = {i: gi for gi, g in enumerate(groups) for i in g}
+                cross = [d[m] for (p, q), d in dev.items() if where[p] != where[q]]
+                within = [d[m] for (p, q), d in dev.items() if where[p] == where[q]]
+                return float(np.mean(cross)), float(np.mean(within))
+
+            by_factor = [frozenset(i for i, l in enumerate(labels) if l == f) for f in [a.base] + factors]
+            row = dict(time_ka=t, factor="all")
+            for m in MEASURES:
+                c, w = gap(by_factor, m)
+                diffs = [cc - ww for cc, ww in (gap(list(g), m) for g in parts)]
+                row[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
+            pooled_rows.append(row)
+
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")
     write_csv(base + ".csv", rows)
-    if ens_rows:  # one row per snapshot, factor and measure
+    if ens_rows:  # one row per snapshot, factor (or "all") and measure
         write_csv(base + "-ensembles.csv", [
             dict(time_ka=r["time_ka"], factor=r["factor"], measure=m, across=r[m][0], within=r[m][1],
-                 rank=r[m][2], splits=r[m][3]) for r in ens_rows for m in MEASURES])
+                 rank=r[m][2], splits=r[m][3]) for r in ens_rows + pooled_rows for m in MEASURES])
     commits = {j: open(os.path.join(run_dir(a.work, *j), "commit")).read().strip()
                if os.path.exists(os.path.join(run_dir(a.work, *j), "commit")) else "unknown" for j in jobs}
     lines = [f"Exp 1 at paper scale (500 ka); reference: factor {a.base:g} seed {seeds[0]}. "
@@ -200,6 +232,14 @@ def main(argv=None) -> int:
                   "| ka | factor | " + " | ".join(MEASURES) + " |", "| --- | --- | " + " | ".join("---" for _ in MEASURES) + " |"]
         for r in ens_rows:
             lines.append(f"| {r['time_ka']} | {r['factor']:g} | " + " | ".join(
+                f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES) + " |")
+    if pooled_rows:
+        lines += ["", f"All factors together ({a.base:g}, {a.factors}; seeds as above): mean |deviation| across the factors' "
+                  "ensembles / within them, and the rank of (across - within) of the partition by factor among all "
+                  "partitions of the pooled runs into groups of the same sizes (1 = the largest).", "",
+                  "| ka | " + " | ".join(MEASURES) + " |", "| --- | " + " | ".join("---" for _ in MEASURES) + " |"]
+        for r in pooled_rows:
+            lines.append(f"| {r['time_ka']} | " + " | ".join(
                 f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES) + " |")
     lines += ["", "Builds: " + ", ".join(f"factor {f:g} seed {s}: {c}" for (f, s), c in commits.items()) + "."]
     open(base + ".md", "w").write("\n".join(lines) + "\n")
