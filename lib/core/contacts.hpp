@@ -11,23 +11,29 @@
 namespace sedem {
 
 struct PairList {
-    // Rows (discs) are swept in blocks of block_rows; see stepper.cpp for why a row can be
-    // finished in place and what makes a row "late". About 2,048 rows a block, or 1,024 below
-    // 16,384 discs, so that a small pile still has enough blocks to share between threads (a
-    // smaller block has more late rows: 1,024 costs Scene A 7%). The blocks are of equal size
-    // (rounded up to 8 rows) and, when there are several, an even number of them: a thread takes
-    // whole blocks, and 3 blocks on 2 threads (or 11 of 1,024 rows and a remainder) left one
-    // thread idle for up to a third of every pass. The size depends on the number of discs only,
-    // never on the threads, so the sums run in the same order on any team.
+    // Rows (discs) are swept in blocks; see stepper.cpp for why a row can be finished in place
+    // and what makes a row "late". About 2,048 rows a block, or 1,024 below 16,384 discs, so that
+    // a small pile still has enough blocks to share between threads (a smaller block has more
+    // late rows: 1,024 costs Scene A 7%), and, when there are several, an even number of them: a
+    // thread takes whole blocks, and 3 blocks on 2 threads left one thread idle for up to a third
+    // of every pass. The blocks are cut at equal estimated cost, not at equal rows: a row costs
+    // its end of step, its pairs and its wall candidates (the weights below), and the landward
+    // blocks of a delta, which hold the footwall, the fault face and the topsets' walls, have
+    // three times the wall candidates of the others (Exp 1). The cut depends on the list alone,
+    // never on the threads, so the sums run in the same order on any team. Blocks start at
+    // multiples of 8 rows (whole 64-byte lines of each per-disc array).
     static constexpr std::uint32_t small_block_rows = 1024, large_block_rows = 2048;
-    static std::uint32_t block_rows_for(std::size_t n) {
+    static std::size_t block_count_for(std::size_t n) {
         const std::size_t target = n < 8u * large_block_rows ? small_block_rows : large_block_rows;
         std::size_t blocks = (n + target - 1) / target;
         if (blocks > 1 && blocks % 2 != 0) ++blocks;
-        const std::size_t rows = blocks > 0 ? (n + blocks - 1) / blocks : target;
-        return static_cast<std::uint32_t>(std::max<std::size_t>(8, (rows + 7) / 8 * 8));
+        return blocks;
     }
-    std::uint32_t block_rows = large_block_rows;  // of the current list
+    // Time of the pass per row, per pair and per disc-segment candidate (ns, measured per phase
+    // in Exp 1 on 2 threads, docs/performance.md; only their ratios matter).
+    static constexpr double row_cost = 3.0, pair_cost = 5.0, wall_candidate_cost = 20.0;
+    std::vector<std::uint32_t> block_start;  // block b: rows [block_start[b], block_start[b + 1])
+    std::uint32_t max_block_rows = 0;        // of the current list
 
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
@@ -41,7 +47,7 @@ struct PairList {
     std::size_t scratch_stride = 0;
     // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
     // row the force collected so far (x and y side by side), from its own pairs, the reactions
-    // of the pairs of its block and its walls, then block_rows torques (rotation). Zero between
+    // of the pairs of its block and its walls, then max_block_rows torques (rotation). Zero between
     // blocks. A late row's sum moves to late_acc (late_acc_t) at the end of its block and is
     // completed there.
     std::size_t scratch_acc = 0;
@@ -59,7 +65,7 @@ struct PairList {
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
+        add(i); add(j); add(start); add(block_start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
         add(block_cross); add(cross_f); add(cross_tj);
         add(late_rows); add(late_start); add(late_pair);
         return b;

@@ -459,52 +459,6 @@ void Simulation::rebuild() {
         for (std::size_t i = range[t]; i < range[t + 1]; ++i)
             std::fill(pairs_.i.begin() + count[i], pairs_.i.begin() + count[i + 1], static_cast<std::uint32_t>(i));
     }
-    // Block layout of the force pass (stepper.cpp): the block size, the late rows with their
-    // cross-block pairs, and the threads' scratch for a block's pair forces and accumulators.
-    pairs_.late_rows.clear();
-    pairs_.late_start.assign(1, 0);
-    pairs_.late_pair.clear();
-    {
-        pairs_.block_rows = PairList::block_rows_for(n);
-        const std::uint32_t B = pairs_.block_rows;
-        std::vector<std::uint32_t> incoming(n + 1, 0);
-        for (std::size_t k = 0; k < npairs; ++k)
-            if (pairs_.j[k] / B != pairs_.i[k] / B) ++incoming[pairs_.j[k] + 1];
-        std::vector<std::uint32_t> slot(n, 0);
-        for (std::size_t r = 0; r < n; ++r)
-            if (incoming[r + 1] > 0) {
-                slot[r] = pairs_.late_start.back();
-                pairs_.late_rows.push_back(static_cast<std::uint32_t>(r));
-                pairs_.late_start.push_back(pairs_.late_start.back() + incoming[r + 1]);
-            }
-        pairs_.late_pair.resize(pairs_.late_start.back());
-        // Cross-block pairs numbered in pair order, block by block; the largest block sizes the
-        // threads' scratch.
-        const std::size_t nblocks = (n + B - 1) / B;
-        pairs_.block_cross.assign(nblocks + 1, 0);
-        std::uint32_t ncross = 0;
-        std::size_t max_pairs = 0;
-        for (std::size_t b = 0; b < nblocks; ++b) {
-            pairs_.block_cross[b] = ncross;
-            const std::size_t k0 = count[b * B], k1 = count[std::min(n, (b + 1) * B)];
-            max_pairs = std::max(max_pairs, k1 - k0);
-            for (std::size_t k = k0; k < k1; ++k)
-                if (pairs_.j[k] / B != b) pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
-        }
-        pairs_.block_cross[nblocks] = ncross;
-        pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
-        pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
-        // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
-        // (energy); then the block's accumulators. Slices are a multiple of 64 B long, so two
-        // threads share at most the cache line where one slice ends (16-byte values stay aligned).
-        const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
-        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;
-        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * B + 7) / 8 * 8;
-        pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
-        pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
-        pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
-    }
-
     // 6. Disc-segment candidates: segments binned into the cells their box (grown by r_max + skin)
     //    touches; a disc checks the segments of its own cell.
     const std::size_t nseg = segments_.size();
@@ -573,6 +527,71 @@ void Simulation::rebuild() {
     walls_.rows.clear();
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
         if (walls_.start[i + 1] > walls_.start[i]) walls_.rows.push_back(static_cast<std::uint32_t>(i));
+
+    // 6b. Block layout of the force pass (stepper.cpp): blocks cut at equal estimated cost (after
+    //     the wall candidates, which are part of it), the late rows with their cross-block
+    //     pairs, and the threads' scratch for a block's pair forces and accumulators.
+    pairs_.late_rows.clear();
+    pairs_.late_start.assign(1, 0);
+    pairs_.late_pair.clear();
+    {
+        const std::size_t nblocks = PairList::block_count_for(n);
+        std::vector<std::uint32_t> &bs = pairs_.block_start;
+        bs.assign(nblocks + 1, static_cast<std::uint32_t>(n));
+        bs[0] = 0;
+        // Estimated cost of rows [0, r); block b ends at the first multiple of 8 rows whose cost
+        // reaches b / nblocks of the whole.
+        auto cost_before = [&](std::size_t r) {
+            return PairList::row_cost * static_cast<double>(r) + PairList::pair_cost * static_cast<double>(count[r]) +
+                   PairList::wall_candidate_cost * static_cast<double>(walls_.start[r]);
+        };
+        const double total = cost_before(n);
+        std::size_t cut = 0;
+        for (std::size_t b = 1; b < nblocks; ++b) {
+            const double goal = total * static_cast<double>(b) / static_cast<double>(nblocks);
+            while (cut < n && cost_before(cut) < goal) cut += 8;
+            bs[b] = static_cast<std::uint32_t>(std::min(cut, n));
+        }
+        pairs_.max_block_rows = 0;
+        for (std::size_t b = 0; b < nblocks; ++b) pairs_.max_block_rows = std::max(pairs_.max_block_rows, bs[b + 1] - bs[b]);
+        // A pair whose partner lies beyond its row's block is a cross-block pair; its partner is late.
+        std::vector<std::uint32_t> incoming(n + 1, 0);
+        for (std::size_t b = 0; b < nblocks; ++b)
+            for (std::size_t k = count[bs[b]]; k < count[bs[b + 1]]; ++k)
+                if (pairs_.j[k] >= bs[b + 1]) ++incoming[pairs_.j[k] + 1];
+        std::vector<std::uint32_t> slot(n, 0);
+        for (std::size_t r = 0; r < n; ++r)
+            if (incoming[r + 1] > 0) {
+                slot[r] = pairs_.late_start.back();
+                pairs_.late_rows.push_back(static_cast<std::uint32_t>(r));
+                pairs_.late_start.push_back(pairs_.late_start.back() + incoming[r + 1]);
+            }
+        pairs_.late_pair.resize(pairs_.late_start.back());
+        // Cross-block pairs numbered in pair order, block by block; the largest block sizes the
+        // threads' scratch.
+        pairs_.block_cross.assign(nblocks + 1, 0);
+        std::uint32_t ncross = 0;
+        std::size_t max_pairs = 0;
+        for (std::size_t b = 0; b < nblocks; ++b) {
+            pairs_.block_cross[b] = ncross;
+            const std::size_t k0 = count[bs[b]], k1 = count[bs[b + 1]];
+            max_pairs = std::max(max_pairs, k1 - k0);
+            for (std::size_t k = k0; k < k1; ++k)
+                if (pairs_.j[k] >= bs[b + 1]) pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
+        }
+        pairs_.block_cross[nblocks] = ncross;
+        pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
+        pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
+        // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
+        // (energy); then the block's accumulators. Slices are a multiple of 64 B long, so two
+        // threads share at most the cache line where one slice ends (16-byte values stay aligned).
+        const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
+        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;
+        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
+        pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
+        pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
+        pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
+    }
 
     // 7. Carry contact history over to the new lists.
     if (by_row) {

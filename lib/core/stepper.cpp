@@ -1,7 +1,7 @@
 // The stepping loop: velocity Verlet, compiled once per effect combination.
 //
-// One pass over the discs per step, in fixed blocks of PairList::block_rows rows (about 2,048, or
-// 1,024 below 16,384 discs, of equal size and an even number of them; a thread takes whole
+// One pass over the discs per step, in fixed blocks of rows (about 2,048, or 1,024 below 16,384
+// discs, an even number of them cut at equal estimated cost: PairList; a thread takes whole
 // blocks). For each block:
 //   1. pair forces   every half-list pair (i < j) of the block's rows, in one branch-free loop
 //                    that vectorises: normal spring [+ dashpot], Coulomb-capped tangential spring
@@ -33,6 +33,7 @@
 #include <omp.h>
 
 #include "boundaries/wall_contact.hpp"
+#include "core/fp_mode.hpp"
 #include "core/simulation.hpp"
 #include "physics/normal_dashpot.hpp"
 #include "physics/normal_spring.hpp"
@@ -264,24 +265,25 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         std::int8_t *__restrict wside = wl.side.data();
 
         const std::int64_t n = static_cast<std::int64_t>(p.size());
-        const std::int64_t B = pl.block_rows;
-        const std::int64_t nblocks = (n + B - 1) / B;
+        const std::uint32_t *__restrict block_start = pl.block_start.data();
+        const std::int64_t nblocks = static_cast<std::int64_t>(pl.block_start.size()) - 1;
+        const std::size_t max_rows = pl.max_block_rows;
         const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
 
         double d2max = 0.0;
         int out = 0;
 #pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
         {
+            const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
             // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
             double *__restrict acc = scratch + pl.scratch_acc;
-            double *__restrict acc_t = E::rotation ? acc + 2 * B : nullptr;
+            double *__restrict acc_t = E::rotation ? acc + 2 * max_rows : nullptr;
             vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
-                const std::uint32_t r0 = static_cast<std::uint32_t>(b * B);
-                const std::uint32_t r1 = static_cast<std::uint32_t>(std::min(n, (b + 1) * B));
+                const std::uint32_t r0 = block_start[b], r1 = block_start[b + 1];
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
                 const BlockTerms terms = block_terms(scratch, np);
@@ -383,8 +385,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 out |= escaped < 0.0;
             }
             // Late rows: add the forces of pairs from earlier blocks (kept as the force on the
-            // pair's i, so minus here), in a fixed order, then finish them as step 4 does.
-#pragma omp for schedule(static)
+            // pair's i, so minus here), in a fixed order, then finish them as step 4 does. No
+            // barrier after them: the end of the region is one (a second costs ~3 us a pass here).
+#pragma omp for schedule(static) nowait
             for (std::int64_t m = 0; m < nlate; ++m) {
                 const std::uint32_t i = late_rows[m];
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
@@ -412,26 +415,30 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::int64_t n = static_cast<std::int64_t>(p.size());
         double d2max = 0.0;
         int out = 0;
-#pragma omp parallel for num_threads(s.team(n)) schedule(static) reduction(max : d2max) reduction(| : out)
-        for (std::int64_t ii = 0; ii < n; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
-            // The same arithmetic as the drift inside a pass (h (F/m), not (h F)/m), so that a run of
-            // n steps equals n runs of one step, bitwise (a host that steps one at a time gets the
-            // same result as one that asks for many).
-            const double im = p.inv_mass[i];
-            const double vx = p.vx[i] + h * (p.fx[i] * im);
-            const double vy = p.vy[i] + h * (p.fy[i] * im);
-            const double x = p.x[i] + dt * vx;
-            const double y = p.y[i] + dt * vy;
-            p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
-            if constexpr (E::rotation) {
-                p.omega[i] += h * p.torque[i] * p.inv_inertia[i];  // (h tau) / I, as in a pass
-                p.angle[i] += dt * p.omega[i];
+#pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
+        {
+            const FlushSubnormals flush;  // as in a pass, so that the two drifts agree bitwise
+#pragma omp for schedule(static) nowait
+            for (std::int64_t ii = 0; ii < n; ++ii) {
+                const std::size_t i = static_cast<std::size_t>(ii);
+                // The same arithmetic as the drift inside a pass (h (F/m), not (h F)/m), so that a run of
+                // n steps equals n runs of one step, bitwise (a host that steps one at a time gets the
+                // same result as one that asks for many).
+                const double im = p.inv_mass[i];
+                const double vx = p.vx[i] + h * (p.fx[i] * im);
+                const double vy = p.vy[i] + h * (p.fy[i] * im);
+                const double x = p.x[i] + dt * vx;
+                const double y = p.y[i] + dt * vy;
+                p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
+                if constexpr (E::rotation) {
+                    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];  // (h tau) / I, as in a pass
+                    p.angle[i] += dt * p.omega[i];
+                }
+                const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
+                const double d2 = ddx * ddx + ddy * ddy;
+                d2max = d2 > d2max ? d2 : d2max;
+                out |= !(x >= xmin && x <= xmax && y >= ymin && y <= ymax);
             }
-            const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
-            const double d2 = ddx * ddx + ddy * ddy;
-            d2max = d2 > d2max ? d2 : d2max;
-            out |= !(x >= xmin && x <= xmax && y >= ymin && y <= ymax);
         }
         return {d2max, out};
     }

@@ -45,7 +45,7 @@ std::vector<Disc> falling(std::size_t n) {
 // within rounding (1e-9 of the largest force).
 TEST(ForcePass, MatchesABruteForceSumAcrossBlocks) {
     const std::size_t n = 6000;  // six blocks of 1,000 rows
-    ASSERT_GT(n, 2u * PairList::block_rows_for(n));
+    ASSERT_GT(PairList::block_count_for(n), 2u);
     const std::vector<Disc> discs = scattered(n);
     const double kn = 1e7, g = -9.81;
     for (int threads : {1, 2}) {

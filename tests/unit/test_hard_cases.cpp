@@ -2,6 +2,7 @@
 // stated fraction of the radius, the disc count conserved except for explicit removal, and no
 // disc through a boundary - or, where the case is meant to fail, a clear refusal.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/fp_mode.hpp"
 #include "helpers.hpp"
 
 using namespace sedem;
@@ -185,6 +187,73 @@ TEST(HardCases, GuardOverlapLimitIsExact) {
             EXPECT_NO_THROW(s.step(1));
         }
     }
+}
+
+// A disc left alone on a flat wall loses its sideways velocity to viscous damping exponentially,
+// with nothing to stop the decay, until the velocity is subnormal; on x86 each operation on a
+// subnormal takes a microcode assist of ~100 cycles, and in the paper-scale Exp 1 some 16 such
+// discs on the landward footwall made its first 200 ka 7% slower. The stepping loop flushes
+// subnormals to zero (core/fp_mode.hpp). Here two discs, one in each thread's half of the rows,
+// decay from 1e-300 m/s by a factor of about 0.6 a step: after 40 steps in one run (inside the
+// passes, not in the drift that opens a run) they would be subnormal (1.8e-308 m/s with the
+// pass's flush removed, which fails this test) and are exactly at rest; a third, given a
+// subnormal speed, is at rest too. The floating-point mode of the calling thread and of OpenMP's
+// pooled threads stays as the host had it (off here, and on where the host set it).
+TEST(HardCases, SubnormalVelocitiesAreFlushedAndTheHostModeKept) {
+    if (!FlushSubnormals::supported) GTEST_SKIP() << "this target has no flush-to-zero mode";
+    auto pool_active = [] {  // threads of OpenMP's pool with the mode on
+        int on = 0;
+#pragma omp parallel num_threads(2) reduction(+ : on)
+        on += FlushSubnormals::active() ? 1 : 0;
+        return on;
+    };
+    ASSERT_FALSE(FlushSubnormals::active());
+    ASSERT_EQ(pool_active(), 0);
+    const Material mat = material(1e7, 0.0, 0.0);
+    double dt = 0.0;
+    {
+        Simulation probe(options(0, 0.0));
+        probe.add_material(mat);
+        dt = probe.time_step_for_mass(disc_mass(1.0));
+    }
+    ASSERT_GT(dt, 0.0);
+    for (int threads : {1, 2}) {
+        // nu dt / m = 1/2 (with the predicted end-of-step velocity the factor a step is ~0.6).
+        SimulationOptions o = options(effect::viscous_damping, 0.0, 0.5 * disc_mass(1.0) / dt);
+        o.threads = threads;
+        o.guard_interval_steps = 0;  // one run of 40 steps
+        Simulation s(o);
+        s.add_material(mat);
+        // 3,000 discs 3 radii apart, none touching: rows enough for two threads.
+        std::uint64_t decaying[2] = {0, 0}, given = 0;
+        for (int k = 0; k < 3000; ++k) {
+            const double vx = k == 123 ? 1e-300 : k == 1500 ? 4e-310 : 0.0, vy = k == 2877 ? -1e-300 : 0.0;
+            const std::uint64_t id = add_disc(s, 3.0 * (k % 60), 3.0 * (k / 60), 1.0, 0, vx, vy);
+            if (k == 123) decaying[0] = id;
+            if (k == 2877) decaying[1] = id;
+            if (k == 1500) given = id;
+        }
+        ASSERT_DOUBLE_EQ(s.time_step(), dt);
+        s.step(40);
+        const ParticleStore &p = s.particles();
+        int seen = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.id[i] == decaying[0] || p.id[i] == given) { EXPECT_EQ(p.vx[i], 0.0) << "disc " << p.id[i] << ", " << threads << " threads"; ++seen; }
+            if (p.id[i] == decaying[1]) { EXPECT_EQ(p.vy[i], 0.0) << "disc " << p.id[i] << ", " << threads << " threads"; ++seen; }
+        }
+        EXPECT_EQ(seen, 3);
+        EXPECT_FALSE(FlushSubnormals::active()) << "the calling thread's mode changed";
+        EXPECT_EQ(pool_active(), 0) << "a pooled thread's mode changed";
+    }
+    {
+        const FlushSubnormals host;  // a host that runs with the mode on keeps it
+        Simulation s(options(0, 0.0));
+        s.add_material(mat);
+        add_disc(s, 0.0, 0.0, 1.0, 0, 4e-310, 0.0);
+        s.step(1);
+        EXPECT_TRUE(FlushSubnormals::active());
+    }
+    EXPECT_FALSE(FlushSubnormals::active());
 }
 
 // A 2,000-disc deposit on a frictionless base tilted 17 degrees (the paper's Exp 3 hanging wall at

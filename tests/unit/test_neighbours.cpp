@@ -126,6 +126,55 @@ struct RebuildProbe {
 };
 }  // namespace sedem
 
+// The force pass's blocks are cut at equal estimated cost (contacts.hpp), not at equal rows: a
+// layer of 6,000 discs whose left tenth stands between vertical posts (two wall candidates a disc
+// there) gets shorter blocks on the left, every block's cost within one 8-row step of the
+// share, and the same state on 1 and 2 threads with these uneven blocks.
+TEST(Neighbours, BlocksAreCutAtEqualCost) {
+    auto make = [](int threads) {
+        SimulationOptions o = options(effect::viscous_damping, -9.81, 1e3);
+        o.threads = threads;
+        o.domain_min[0] = -10; o.domain_max[0] = 410;
+        o.domain_min[1] = -10; o.domain_max[1] = 100;
+        auto s = std::make_unique<Simulation>(o);
+        s->add_material(material(1e7, 2e6, 0.5));
+        const int b = s->add_body(0.4);
+        add_segment(*s, b, -2, -1, 402, -1);
+        for (int k = 0; k < 20; ++k) add_segment(*s, b, 1.0 + 2.0 * k, -1, 1.0 + 2.0 * k, 70);  // posts
+        for (int k = 0; k < 6000; ++k) add_disc(*s, 2.0 * (k % 200), 2.0 * (k / 200), 1.0);
+        return s;
+    };
+    auto a = make(1);
+    a->step(1);
+    const PairList &pl = RebuildProbe::pairs(*a);
+    const WallList &wl = RebuildProbe::walls(*a);
+    const std::size_t n = a->disc_count();
+    const std::vector<std::uint32_t> &bs = pl.block_start;
+    ASSERT_EQ(bs.size(), PairList::block_count_for(n) + 1);
+    ASSERT_EQ(bs.size(), 7u);
+    EXPECT_EQ(bs.front(), 0u);
+    EXPECT_EQ(bs.back(), n);
+    auto cost = [&](std::size_t r0, std::size_t r1) {
+        return PairList::row_cost * double(r1 - r0) + PairList::pair_cost * double(pl.start[r1] - pl.start[r0]) +
+               PairList::wall_candidate_cost * double(wl.start[r1] - wl.start[r0]);
+    };
+    double step = 0.0;  // the largest cost of 8 consecutive rows: how finely a cut can fall
+    for (std::size_t r = 0; r + 8 <= n; r += 8) step = std::max(step, cost(r, r + 8));
+    const double share = cost(0, n) / double(bs.size() - 1);
+    for (std::size_t b = 0; b + 1 < bs.size(); ++b) {
+        if (b > 0) EXPECT_EQ(bs[b] % 8, 0u) << "block " << b;
+        EXPECT_LT(bs[b], bs[b + 1]);
+        EXPECT_NEAR(cost(bs[b], bs[b + 1]), share, step) << "block " << b;
+    }
+    EXPECT_GT(wl.start[bs[1]], 400u);  // the first block holds many of the posts' candidates
+    EXPECT_LT(bs[1] - bs[0], (bs[4] - bs[3]) * 3 / 4) << "the block with the posts is not shorter";
+    auto b2 = make(2);
+    a->step(400);
+    b2->step(401);
+    EXPECT_EQ(a->particles().x, b2->particles().x);
+    EXPECT_EQ(a->particles().vy, b2->particles().vy);
+}
+
 // A rebuild carries every live spring's history by the old rows of the discs, or (after discs
 // were added or removed) by their ids. Both must give exactly the same lists, with discs leaving
 // the domain in that very rebuild, walls in contact and loaded frictional springs; and the run
