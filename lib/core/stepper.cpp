@@ -386,7 +386,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             }
             // Late rows: add the forces of pairs from earlier blocks (kept as the force on the
             // pair's i, so minus here), in a fixed order, then finish them as step 4 does. No
-            // barrier after them: the end of the region is one (a second costs ~3 us a pass here).
+            // barrier after them: the end of the region is one (a second cost 0.5-1 us a pass).
 #pragma omp for schedule(static) nowait
             for (std::int64_t m = 0; m < nlate; ++m) {
                 const std::uint32_t i = late_rows[m];
