@@ -109,6 +109,45 @@ def deviation(s, ref):
     }
 
 
+def partitions(n: int, sizes):
+    """Every split of items 0..n-1 into groups of the given sizes, each once (groups unordered)."""
+    out = set()
+
+    def fill(rest, sizes, done):
+        if not sizes:
+            out.add(frozenset(done))
+            return
+        for g in itertools.combinations(rest, sizes[0]):
+            fill([i for i in rest if i not in g], sizes[1:], done + [frozenset(g)])
+
+    fill(list(range(n)), list(sizes), [])
+    return out
+
+
+def grouping_ranks(pool, sizes):
+    """For runs pooled in consecutive groups of the given sizes, per measure: the mean |deviation|
+    over pairs across the groups and within them, the rank of (across - within) among every
+    partition into groups of those sizes (1 = the largest), and the number of partitions."""
+    dev = {(p, q): {m: abs(v) for m, v in deviation(pool[q], pool[p]).items()}
+           for p, q in itertools.combinations(range(len(pool)), 2)}
+
+    def gap(groups, m):
+        where = {i: gi for gi, g in enumerate(groups) for i in g}
+        cross = [d[m] for (p, q), d in dev.items() if where[p] != where[q]]
+        within = [d[m] for (p, q), d in dev.items() if where[p] == where[q]]
+        return float(np.mean(cross)), float(np.mean(within))
+
+    bounds = np.cumsum([0] + list(sizes))
+    given = [range(bounds[k], bounds[k + 1]) for k in range(len(sizes))]
+    parts = partitions(len(pool), sizes)
+    ranks = {}
+    for m in MEASURES:
+        c, w = gap(given, m)
+        diffs = [cc - ww for cc, ww in (gap(list(g), m) for g in parts)]
+        ranks[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
+    return ranks
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--base", type=float, default=0.5, help="factor whose seeds give the spread (default 0.5, the draft preset)")
@@ -151,61 +190,22 @@ def main(argv=None) -> int:
     # the rank of that difference among every split of the pooled runs into two groups of the
     # same sizes (rank 1: no other split separates the runs as well; with 3 + 3 runs there are 10
     # splits, so rank 1 is the strongest evidence of a shift that 6 runs can give).
-    ens_rows = []
+    # All factors at once (with two or more tested factors, each with several seeds): the same
+    # statistic for the grouping by factor among all partitions into groups of the same sizes (9
+    # runs in 3 groups of 3: 280). A pairwise split can single out one ensemble whose seeds happen
+    # to agree closely; this cannot.
+    ens_rows, pooled_rows = [], []
     if len(fseeds) > 1:
+        base_keys = [(a.base, s) for s in seeds]
         for f in factors:
+            keys = base_keys + [(f, s) for s in fseeds]
             for t in OUTPUTS_KA:
-                pool = [runs[(a.base, s)][t] for s in seeds] + [runs[(f, s)][t] for s in fseeds]
-                npool, na = len(pool), len(seeds)
-                dev = {}
-                for p, q in itertools.combinations(range(npool), 2):
-                    dev[(p, q)] = {m: abs(v) for m, v in deviation(pool[q], pool[p]).items()}
-
-                def stat(group, m):
-                    g = set(group)
-                    cross = [d[m] for (p, q), d in dev.items() if (p in g) != (q in g)]
-                    within = [d[m] for (p, q), d in dev.items() if (p in g) == (q in g)]
-                    return float(np.mean(cross)), float(np.mean(within))
-
-                row = dict(time_ka=t, factor=f)
-                for m in MEASURES:
-                    c, w = stat(range(na), m)
-                    splits = [stat(g, m) for g in itertools.combinations(range(npool), na) if 0 in g]
-                    diffs = sorted((cc - ww for cc, ww in splits), reverse=True)
-                    row[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
-                ens_rows.append(row)
-
-    # All factors at once (with two or more tested factors, each with several seeds): is the delta
-    # grouped by factor at all? The same statistic over the partition of the pooled runs by factor,
-    # ranked among every partition into groups of the same sizes (9 runs in 3 groups of 3: 280). A
-    # pairwise split can single out one ensemble whose seeds happen to agree closely; this cannot.
-    pooled_rows = []
-    if len(fseeds) > 1 and len(factors) > 1:
-        labels = [a.base] * len(seeds) + [f for f in factors for _ in fseeds]
-        keys = [(a.base, s) for s in seeds] + [(f, s) for f in factors for s in fseeds]
-        sizes = [len(seeds)] + [len(fseeds)] * len(factors)
-        parts = set()
-        for perm in set(itertools.permutations(sum(([g] * n for g, n in enumerate(sizes)), []))):
-            groups = frozenset(frozenset(i for i, g in enumerate(perm) if g == k) for k in range(len(sizes)))
-            parts.add(groups)
-        for t in OUTPUTS_KA:
-            pool = [runs[k][t] for k in keys]
-            dev = {(p, q): {m: abs(v) for m, v in deviation(pool[q], pool[p]).items()}
-                   for p, q in itertools.combinations(range(len(pool)), 2)}
-
-            def gap(groups, m):
-                where = {i: gi for gi, g in enumerate(groups) for i in g}
-                cross = [d[m] for (p, q), d in dev.items() if where[p] != where[q]]
-                within = [d[m] for (p, q), d in dev.items() if where[p] == where[q]]
-                return float(np.mean(cross)), float(np.mean(within))
-
-            by_factor = [frozenset(i for i, l in enumerate(labels) if l == f) for f in [a.base] + factors]
-            row = dict(time_ka=t, factor="all")
-            for m in MEASURES:
-                c, w = gap(by_factor, m)
-                diffs = [cc - ww for cc, ww in (gap(list(g), m) for g in parts)]
-                row[m] = (c, w, 1 + sum(x > c - w + 1e-12 for x in diffs), len(diffs))
-            pooled_rows.append(row)
+                ens_rows.append(dict(time_ka=t, factor=f, **grouping_ranks([runs[k][t] for k in keys], [len(seeds), len(fseeds)])))
+        if len(factors) > 1:
+            keys = base_keys + [(f, s) for f in factors for s in fseeds]
+            for t in OUTPUTS_KA:
+                pooled_rows.append(dict(time_ka=t, factor="all", **grouping_ranks(
+                    [runs[k][t] for k in keys], [len(seeds)] + [len(fseeds)] * len(factors))))
 
     stamp = dt.datetime.now().strftime("%Y-%m-%d-%H%M%S")
     base = os.path.join(ROOT, "bench", "results", f"paper_scale-{stamp}")

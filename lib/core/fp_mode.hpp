@@ -4,7 +4,7 @@
 // exponentially, with nothing to stop the decay, until the velocity is subnormal (below
 // 2.2e-308 m/s). On x86 an operation with a subnormal operand or result takes a microcode assist
 // of ~100 cycles, and in a vectorised loop one such lane slows the whole instruction. In the
-// paper-scale Exp 1 some 16 discs left on the landward footwall did this and made its first
+// paper-scale Exp 1 some 15 discs left on the landward footwall did this and made its first
 // 200 ka 7% slower (docs/performance.md). Flush-to-zero and denormals-are-zero read and write
 // such values as 0, which is the velocity they stand for.
 //

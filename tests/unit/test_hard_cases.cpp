@@ -191,7 +191,7 @@ TEST(HardCases, GuardOverlapLimitIsExact) {
 
 // A disc left alone on a flat wall loses its sideways velocity to viscous damping exponentially,
 // with nothing to stop the decay, until the velocity is subnormal; on x86 each operation on a
-// subnormal takes a microcode assist of ~100 cycles, and in the paper-scale Exp 1 some 16 such
+// subnormal takes a microcode assist of ~100 cycles, and in the paper-scale Exp 1 some 15 such
 // discs on the landward footwall made its first 200 ka 7% slower. The stepping loop flushes
 // subnormals to zero (core/fp_mode.hpp). Here two discs, one in each thread's half of the rows,
 // decay from 1e-300 m/s by a factor of about 0.6 a step: after 40 steps in one run (inside the
