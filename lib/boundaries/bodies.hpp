@@ -27,6 +27,11 @@ struct Segments {
     std::vector<std::int32_t> body;
     // Connected neighbours in a polyline (-1: free end). prev shares our a, next shares our b.
     std::vector<std::int32_t> prev, next;
+    // The same for the force pass's vectorised wall loop, which must not mix integer and double
+    // comparisons (boundaries/wall_contact.hpp): 1.0 where prev (next) exists, else 0.0, and the
+    // predecessor's index, or the segment's own at a free start.
+    std::vector<double> has_prev, has_next;
+    std::vector<std::uint32_t> pred;
     // Displacement of each endpoint since the last neighbour-list build (max of the two ends).
     std::vector<double> ax_built, ay_built, bx_built, by_built;
 
@@ -41,6 +46,8 @@ struct Segments {
         to_reference(bd, x1, y1, rx1, ry1);
         ref_ax.push_back(rx0); ref_ay.push_back(ry0); ref_bx.push_back(rx1); ref_by.push_back(ry1);
         body.push_back(b); prev.push_back(p); next.push_back(n);
+        has_prev.push_back(p >= 0 ? 1.0 : 0.0); has_next.push_back(n >= 0 ? 1.0 : 0.0);
+        pred.push_back(p >= 0 ? static_cast<std::uint32_t>(p) : static_cast<std::uint32_t>(pred.size()));
         ax_built.push_back(x0); ay_built.push_back(y0); bx_built.push_back(x1); by_built.push_back(y1);
     }
 
@@ -90,8 +97,24 @@ struct Segments {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(ax); add(ay); add(bx); add(by); add(ref_ax); add(ref_ay); add(ref_bx); add(ref_by);
-        add(body); add(prev); add(next); add(ax_built); add(ay_built); add(bx_built); add(by_built);
+        add(body); add(prev); add(next); add(has_prev); add(has_next); add(pred); add(ax_built); add(ay_built); add(bx_built); add(by_built);
         return b;
+    }
+};
+
+// The bodies' friction and motion as arrays, refreshed before each force pass: the pass's
+// vectorised wall loop reads them per disc-segment candidate, and GCC does not vectorise gathers
+// of fields from an array of Body structs.
+struct BodyArrays {
+    std::vector<double> friction, vx, vy, omega, pivot_x, pivot_y;
+    void assign(const std::vector<Body> &bodies) {
+        const std::size_t n = bodies.size();
+        friction.resize(n); vx.resize(n); vy.resize(n); omega.resize(n); pivot_x.resize(n); pivot_y.resize(n);
+        for (std::size_t b = 0; b < n; ++b) {
+            friction[b] = bodies[b].friction;
+            vx[b] = bodies[b].vx; vy[b] = bodies[b].vy; omega[b] = bodies[b].omega;
+            pivot_x[b] = bodies[b].pivot_x; pivot_y[b] = bodies[b].pivot_y;
+        }
     }
 };
 

@@ -19,53 +19,70 @@ struct WallGeometry {
     double cx, cy;    // contact point on the segment
     double arm;       // distance from disc centre to the contact point (m)
     std::int8_t side; // side to record for this contact
+    bool touch;       // in contact, and the contact is this segment's (not a neighbour's)
 };
 
-// Returns false if the disc does not touch segment s (or the contact belongs to a neighbour).
-inline bool wall_geometry(const Segments &sg, std::uint32_t s, double px, double py, double r,
-                          std::int8_t recorded_side, WallGeometry &g) {
-    const double ax = sg.ax[s], ay = sg.ay[s], bx = sg.bx[s], by = sg.by[s];
-    double cx, cy, u_raw;
-    closest_on_segment(ax, ay, bx, by, px, py, cx, cy, u_raw);
-    if (u_raw >= 1.0 && sg.next[s] >= 0) return false;  // shared end: the next segment owns it
-    if (u_raw <= 0.0 && sg.prev[s] >= 0) {
-        const std::uint32_t q = static_cast<std::uint32_t>(sg.prev[s]);
-        double qx, qy, uq;
-        closest_on_segment(sg.ax[q], sg.ay[q], sg.bx[q], sg.by[q], px, py, qx, qy, uq);
-        if (uq > 0.0 && uq < 1.0) return false;  // beside the predecessor's interior
-    }
-    const double ex = bx - ax, ey = by - ay;
+// The geometry of disc (px, py, r) against segment a-b, written as arithmetic and selects only,
+// so that the force pass can evaluate a block's disc-segment candidates in one vectorised loop;
+// the diagnostics call it through wall_geometry below, so both use the one definition. (qa, qb):
+// the predecessor segment, read only when has_prev. Every quantity is computed and the rules
+// pick among them; a division or square root of a degenerate case divides by 1 and is discarded.
+//
+// Written for GCC 12's vectoriser, which refuses a loop that returns a struct with 1-byte
+// members, that combines the masks of integer and double comparisons, or that selects between
+// truth values (what && and || on comparisons become): the results go to scalars, has_prev and
+// has_next come in as 1.0 or 0.0 (Segments' flags), and the rules combine flags of 1.0 and 0.0 by
+// products and sums; touch is 1.0 or 0.0.
+inline void wall_contact(double ax, double ay, double bx, double by, double has_prev, double has_next, double qax,
+                         double qay, double qbx, double qby, double px, double py, double r,
+                         std::int32_t recorded_side, double &nx, double &ny, double &overlap, double &cx,
+                         double &cy, double &arm, double &side_out, double &touch) {
+    const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+    // A zero-length segment has ex = ey = 0, so its dot product, and u, are exactly 0.
+    const double u_raw = ((px - ax) * ex + (py - ay) * ey) / (len2 > 0.0 ? len2 : 1.0);
+    const double u = u_raw < 0.0 ? 0.0 : (u_raw > 1.0 ? 1.0 : u_raw);
+    cx = ax + u * ex;
+    cy = ay + u * ey;
+    // Ownership of a shared vertex: the segment that ends there leaves it to the next one, which
+    // leaves it to its predecessor's interior when the disc lies beside that interior.
+    const double fx = qbx - qax, fy = qby - qay, qlen2 = fx * fx + fy * fy;
+    const double uq = ((px - qax) * fx + (py - qay) * fy) / (qlen2 > 0.0 ? qlen2 : 1.0);
+    const double past_end = u_raw >= 1.0 ? has_next : 0.0;
+    const double beside_prev = (u_raw <= 0.0 ? has_prev : 0.0) * (uq > 0.0 ? 1.0 : 0.0) * (uq < 1.0 ? 1.0 : 0.0);
+    const double owned = past_end + beside_prev > 0.0 ? 0.0 : 1.0;
     const double cross = ex * (py - ay) - ey * (px - ax);
-    const std::int8_t side_now = cross >= 0.0 ? 1 : -1;
-    double dx = px - cx, dy = py - cy;
-    double dist = std::sqrt(dx * dx + dy * dy);
-    const bool interior = u_raw > 0.0 && u_raw < 1.0;
-    std::int8_t side = recorded_side != 0 ? recorded_side : side_now;
-    double overlap;
-    if (interior && side != side_now) {
-        // Centre has crossed the line during this contact: push back to the recorded side.
-        overlap = r + dist;
-        const double len = std::sqrt(ex * ex + ey * ey);
-        g.nx = -ey / len * side;
-        g.ny = ex / len * side;
-    } else {
-        overlap = r - dist;
-        if (overlap <= 0.0) return false;
-        if (dist > 0.0) {
-            g.nx = dx / dist;
-            g.ny = dy / dist;
-        } else {  // centre exactly on the line: use the segment normal on the recorded side
-            const double len = std::sqrt(ex * ex + ey * ey);
-            g.nx = len > 0.0 ? -ey / len * side : 0.0;
-            g.ny = len > 0.0 ? ex / len * side : 1.0;
-        }
-    }
-    g.overlap = overlap;
-    g.cx = cx;
-    g.cy = cy;
-    g.arm = dist;
-    g.side = side;
-    return true;
+    const double side_now = cross >= 0.0 ? 1.0 : -1.0;
+    const double dx = px - cx, dy = py - cy;
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    const double interior = (u_raw > 0.0 ? 1.0 : 0.0) * (u_raw < 1.0 ? 1.0 : 0.0);
+    const double recorded = static_cast<double>(recorded_side);
+    const double side = recorded != 0.0 ? recorded : side_now;
+    // Centre crossed the line during this contact: pushed back to the recorded side.
+    const double crossed = side != side_now ? interior : 0.0;
+    const double len = std::sqrt(len2);
+    const double inv_len = len > 0.0 ? 1.0 / (len > 0.0 ? len : 1.0) : 0.0;
+    const double inv_dist = dist > 0.0 ? 1.0 / (dist > 0.0 ? dist : 1.0) : 0.0;
+    // The segment's normal on the recorded side, for a crossed centre or one exactly on the line.
+    const double along_segment = crossed + (dist > 0.0 ? 0.0 : 1.0);
+    const double snx = len > 0.0 ? -ey * inv_len * side : 0.0, sny = len > 0.0 ? ex * inv_len * side : 1.0;
+    nx = along_segment > 0.0 ? snx : dx * inv_dist;
+    ny = along_segment > 0.0 ? sny : dy * inv_dist;
+    overlap = crossed > 0.0 ? r + dist : r - dist;
+    arm = dist;
+    side_out = side > 0.0 ? 1.0 : -1.0;
+    touch = owned * (crossed + (overlap > 0.0 ? 1.0 : 0.0) > 0.0 ? 1.0 : 0.0);
+}
+
+// Segment s of sg against a disc; false if they do not touch (or the contact is a neighbour's).
+inline bool wall_geometry(const Segments &sg, std::uint32_t s, double px, double py, double r,
+                          std::int32_t recorded_side, WallGeometry &g) {
+    const std::uint32_t q = sg.pred[s];
+    double side, touch;
+    wall_contact(sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s], sg.has_prev[s], sg.has_next[s], sg.ax[q], sg.ay[q], sg.bx[q],
+                 sg.by[q], px, py, r, recorded_side, g.nx, g.ny, g.overlap, g.cx, g.cy, g.arm, side, touch);
+    g.touch = touch > 0.0;
+    g.side = side > 0.0 ? std::int8_t{1} : std::int8_t{-1};
+    return g.touch;
 }
 
 }  // namespace sedem

@@ -75,12 +75,13 @@ struct PairList {
 struct WallList {
     // Candidates sorted by disc row: for row p, entries [start[p], start[p+1]).
     std::vector<std::uint32_t> start, segment;
-    std::vector<std::uint32_t> rows;   // rows with at least one candidate, ascending
+    std::vector<std::uint32_t> row;    // each candidate's row (the pass sweeps a block's candidates in one loop)
     std::vector<double> xs;            // tangential spring history (m)
-    std::vector<std::int8_t> side;     // side of the segment when the contact began; 0 = apart
+    std::vector<std::int32_t> side;    // side of the segment when the contact began (+1, -1); 0 = apart
+                                       // (32-bit, the width of the pass's other integers, so its loop vectorises)
     std::size_t size() const { return segment.size(); }
     std::size_t memory_bytes() const {
-        return start.capacity() * 4 + segment.capacity() * 4 + rows.capacity() * 4 + xs.capacity() * 8 + side.capacity();
+        return start.capacity() * 4 + segment.capacity() * 4 + row.capacity() * 4 + xs.capacity() * 8 + side.capacity() * 4;
     }
 };
 

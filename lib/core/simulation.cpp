@@ -273,7 +273,7 @@ void Simulation::snapshot_history() {
         }
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
         for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
-            if (walls_.side[w] != 0) hist_walls_.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], walls_.side[w]});
+            if (walls_.side[w] != 0) hist_walls_.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], static_cast<std::int8_t>(walls_.side[w])});
     std::sort(hist_pairs_.begin(), hist_pairs_.end());
     std::sort(hist_walls_.begin(), hist_walls_.end());
     lists_valid_ = false;
@@ -288,7 +288,7 @@ void Simulation::rebuild() {
     const bool by_row = lists_valid_;
     std::vector<std::uint32_t> old_start, old_j, old_wstart, old_wseg;
     std::vector<double> old_xs, old_wxs;
-    std::vector<std::int8_t> old_wside;
+    std::vector<std::int32_t> old_wside;
     std::vector<std::uint32_t> origin;  // by_row: the old row of each row
     if (by_row) {
         old_start.swap(pairs_.start); old_j.swap(pairs_.j); old_xs.swap(pairs_.xs);
@@ -524,9 +524,9 @@ void Simulation::rebuild() {
     }
     walls_.xs.assign(walls_.segment.size(), 0.0);
     walls_.side.assign(walls_.segment.size(), 0);
-    walls_.rows.clear();
+    walls_.row.resize(walls_.segment.size());
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
-        if (walls_.start[i + 1] > walls_.start[i]) walls_.rows.push_back(static_cast<std::uint32_t>(i));
+        for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) walls_.row[w] = static_cast<std::uint32_t>(i);
 
     // 6b. Block layout of the force pass (stepper.cpp): blocks cut at equal estimated cost (after
     //     the wall candidates, which are part of it), the late rows with their cross-block
@@ -583,10 +583,16 @@ void Simulation::rebuild() {
         pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
-        // (energy); then the block's accumulators. Slices are a multiple of 64 B long, so two
-        // threads share at most the cache line where one slice ends (16-byte values stay aligned).
+        // (energy); the block's wall candidates reuse the same space once the row sums have read
+        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators. Slices
+        // are a multiple of 64 B long, so two threads share at most the cache line where one slice
+        // ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
-        pairs_.scratch_acc = (per_pair * max_pairs + 7) / 8 * 8;
+        const std::size_t per_wall = 2 + (rot ? 1 : 0) + (energy ? 1 : 0);
+        std::size_t max_walls = 0;
+        for (std::size_t b = 0; b < nblocks; ++b)
+            max_walls = std::max<std::size_t>(max_walls, walls_.start[bs[b + 1]] - walls_.start[bs[b]]);
+        pairs_.scratch_acc = (std::max(per_pair * max_pairs, per_wall * max_walls) + 7) / 8 * 8;
         pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
         pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);

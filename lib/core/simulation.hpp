@@ -138,6 +138,7 @@ private:
     std::vector<Material> materials_;
     ContactTable table_;
     std::vector<Body> bodies_;
+    BodyArrays body_arrays_;  // bodies_ as arrays for the force pass, refreshed by each pass with walls
     Segments segments_;
 
     double time_ = 0.0;

@@ -9,7 +9,8 @@
 //   2. row sums      one flat loop over the block's pairs: each adds its force to its row's
 //                    accumulator and the reaction (Newton's third law) to its partner's, when the
 //                    partner is in the block; x and y move as one 16-byte value
-//   3. wall contacts of the rows that have disc-segment candidates
+//   3. wall contacts every disc-segment candidate of the block in one branch-free loop that
+//                    vectorises (boundaries/wall_contact.hpp), each then added to its row
 //   4. end of step   gravity [+ viscous damping], the closing half-kick v += dt/2 F/m, then the next
 //                    step's half-kick and drift v += dt/2 F/m, x += dt v [+ rotation]; vectorised
 // Between passes the bodies move and the neighbour list is rebuilt when the displacement since the
@@ -146,6 +147,106 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         }
     }
 
+    // Where a block's wall-candidate terms sit in the thread's scratch (the pairs' space, free once
+    // the row sums have read it), for nw candidates: forces (x, y side by side), [torques],
+    // [dissipation].
+    struct WallTerms {
+        double *f, *t, *diss;
+    };
+    static WallTerms wall_terms(double *scratch, std::size_t nw) {
+        return {scratch, scratch + 2 * nw, scratch + (E::rotation ? 3 : 2) * nw};
+    }
+
+    // Phase 3 of a block: the force of every disc-segment candidate w in [w0, w1) on its disc,
+    // written to the scratch at w - w0, with the candidates' spring histories and sides updated.
+    // Branch-free like pair_block (boundaries/wall_contact.hpp), so that it vectorises: whether a
+    // disc touches a wall is as unpredictable as whether it touches a disc, and the scalar loop
+    // with its branches cost as much as five pairs a candidate (docs/performance.md).
+    template <bool OneMaterial>
+    static void wall_block(Simulation &s, std::size_t w0, std::size_t w1, double dt_incr, WallTerms out) {
+        const ParticleStore &p = s.p_;
+        WallList &wl = s.walls_;
+        const Segments &sg = s.segments_;
+        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        const double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
+        const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
+        const double *__restrict mass = p.mass.data(), *__restrict omega = p.omega.data();
+        const std::int32_t *__restrict mat = p.material.data();
+        const double *__restrict sax = sg.ax.data(), *__restrict say = sg.ay.data();
+        const double *__restrict sbx = sg.bx.data(), *__restrict sby = sg.by.data();
+        const double *__restrict shas_prev = sg.has_prev.data(), *__restrict shas_next = sg.has_next.data();
+        const std::uint32_t *__restrict spred = sg.pred.data();
+        const std::int32_t *__restrict sbody = sg.body.data();
+        const BodyArrays &ba = s.body_arrays_;
+        const double *__restrict bfric = ba.friction.data(), *__restrict bvx = ba.vx.data(), *__restrict bvy = ba.vy.data();
+        const double *__restrict bomega = ba.omega.data(), *__restrict bpx = ba.pivot_x.data(), *__restrict bpy = ba.pivot_y.data();
+        const std::uint32_t *__restrict wrow = wl.row.data(), *__restrict wseg = wl.segment.data();
+        double *__restrict wxs = wl.xs.data();
+        std::int32_t *__restrict wside = wl.side.data();
+        double *__restrict pf = out.f, *__restrict pt = out.t, *__restrict pdiss = out.diss;
+        const ContactParams *table = s.table_.pair.data();
+        const int nmat = s.table_.n;
+        const ContactParams one = table[0];
+        const double h = 0.5 * dt_incr;
+#pragma omp simd
+        for (std::size_t w = w0; w < w1; ++w) {
+            const std::uint32_t i = wrow[w], sgi = wseg[w];
+            const std::uint32_t q = spred[sgi];
+            double nx, ny, overlap, cx, cy, arm, side;  // scalars, not a WallGeometry: wall_contact's note
+            double touched;
+            wall_contact(sax[sgi], say[sgi], sbx[sgi], sby[sgi], shas_prev[sgi], shas_next[sgi], sax[q], say[q], sbx[q],
+                         sby[q], x[i], y[i], rad[i], wside[w], nx, ny, overlap, cx, cy, arm, side, touched);
+            const bool touch = touched > 0.0;
+            // A disc's own material against a wall: the table's diagonal, whose damping ratio (the
+            // mean of two equal ratios) is the material's exactly.
+            double kn = one.kn, ks = one.ks, zeta = one.zeta;
+            if constexpr (!OneMaterial) {
+                const ContactParams &cp = table[static_cast<std::ptrdiff_t>(mat[i]) * nmat + mat[i]];
+                kn = cp.kn; ks = cp.ks; zeta = cp.zeta;
+            }
+            const std::int32_t b = sbody[sgi];
+            double wvx = 0.0, wvy = 0.0;
+            if constexpr (E::motion) {
+                wvx = bvx[b] - bomega[b] * (cy - bpy[b]);
+                wvy = bvy[b] + bomega[b] * (cx - bpx[b]);
+            }
+            const double dvx = vx[i] - wvx, dvy = vy[i] - wvy;
+            double fn = touch ? normal_spring::force(kn, overlap) : 0.0;
+            double diss = 0.0;
+            if constexpr (E::dashpot) {
+                // Predicted end-of-step velocity for the velocity-dependent forces (see top).
+                const double pvx = vx[i] + h * f_x[i] * im[i], pvy = vy[i] + h * f_y[i] * im[i];
+                const double vn = (pvx - wvx) * nx + (pvy - wvy) * ny;
+                const double c = normal_dashpot::coefficient(zeta, kn, mass[i]);
+                fn += touch ? normal_dashpot::force(c, vn) : 0.0;
+                if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
+            }
+            const double tx = -ny, ty = nx;
+            double vt = dvx * tx + dvy * ty;
+            if constexpr (E::rotation) vt -= arm * omega[i];
+            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp), as selects;
+            // the wall's friction is its body's.
+            double xsn = wxs[w] + vt * dt_incr;
+            double ft = ks * xsn;
+            const double cap = bfric[b] * (fn > 0.0 ? fn : 0.0);
+            const bool slip = std::fabs(ft) > cap;
+            const double capped = std::copysign(cap, ft);
+            if constexpr (E::energy) diss += touch && slip ? capped * (ft - capped) / ks : 0.0;
+            xsn = slip ? capped / ks : xsn;
+            ft = slip ? capped : ft;
+            xsn = touch ? xsn : 0.0;
+            ft = touch ? ft : 0.0;
+            wxs[w] = xsn;
+            wside[w] = static_cast<std::int32_t>(touch ? side : 0.0);
+            const std::size_t m = w - w0;
+            pf[2 * m] = fn * nx - ft * tx;
+            pf[2 * m + 1] = fn * ny - ft * ty;
+            if constexpr (E::rotation) pt[m] = arm * ft;
+            if constexpr (E::energy) pdiss[m] = diss;
+        }
+    }
+
     // Step 4 of a block for the rows [from, to), none of them late: viscous damping and gravity,
     // then the end of the step (see pass). acc and acc_t hold row i's collected force at
     // acc[2(i - base)], acc[2(i - base) + 1] and torque at acc_t[i - base]; they are zeroed.
@@ -229,23 +330,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
         ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
-        WallList &wl = s.walls_;
-        const Segments &sg = s.segments_;
-        const Body *bodies = s.bodies_.data();
-        const ContactParams *table = s.table_.pair.data();
+        const WallList &wl = s.walls_;
         const int nmat = s.table_.n;
-        const Material *mats = s.materials_.data();
-        const double h = 0.5 * dt_incr;
-
-        // Every array is distinct: __restrict lets the compiler keep values in registers across
-        // the stores of the pass.
-        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
-        const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
-        const double *__restrict f_x = p.fx.data(), *__restrict f_y = p.fy.data();
-        const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
-        const double *__restrict mass = p.mass.data();
-        const std::int32_t *__restrict mat = p.material.data();
-        const double *__restrict omega = p.omega.data();
         double *__restrict disc_diss = p.dissipated.data();
 
         const std::uint32_t *__restrict start = pl.start.data(), *__restrict pj = pl.j.data();
@@ -259,16 +345,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data();
 
-        const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wseg = wl.segment.data();
-        const std::uint32_t *wall_rows = wl.rows.data(), *wall_rows_end = wall_rows + wl.rows.size();
-        double *__restrict wxs = wl.xs.data();
-        std::int8_t *__restrict wside = wl.side.data();
+        const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wrow = wl.row.data();
 
         const std::int64_t n = static_cast<std::int64_t>(p.size());
         const std::uint32_t *__restrict block_start = pl.block_start.data();
         const std::int64_t nblocks = static_cast<std::int64_t>(pl.block_start.size()) - 1;
         const std::size_t max_rows = pl.max_block_rows;
         const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
+        if (wl.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
 
         double d2max = 0.0;
         int out = 0;
@@ -314,52 +398,22 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                     }
                 }
-                // 3. Disc-segment contacts of the block's rows that have wall candidates.
-                for (const std::uint32_t *wr = std::lower_bound(wall_rows, wall_rows_end, r0);
-                     wr != wall_rows_end && *wr < r1; ++wr) {
-                    const std::uint32_t i = *wr;
-                    const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], imi = im[i];
-                    const double m = mass[i];
-                    const ContactParams &cp = table[static_cast<std::ptrdiff_t>(mat[i]) * nmat + mat[i]];
-                    // Predicted end-of-step velocity for the velocity-dependent forces (see top).
-                    const double pvx = vxi + h * f_x[i] * imi, pvy = vyi + h * f_y[i] * imi;
-                    double fx = 0.0, fy = 0.0, tq = 0.0, diss = 0.0;
-                    for (std::uint32_t w = wstart[i]; w < wstart[i + 1]; ++w) {
-                        const std::uint32_t sgi = wseg[w];
-                        WallGeometry g;
-                        if (!wall_geometry(sg, sgi, xi, yi, ri, wside[w], g)) {
-                            wside[w] = 0;
-                            wxs[w] = 0.0;
-                            continue;
+                // 3. Disc-segment contacts of the block's rows: every candidate's force (vectorised),
+                //    then added to its row.
+                {
+                    const std::size_t w0 = wstart[r0], w1 = wstart[r1];
+                    if (w1 > w0) {
+                        const WallTerms wt = wall_terms(scratch, w1 - w0);
+                        if (nmat == 1) wall_block<true>(s, w0, w1, dt_incr, wt);
+                        else wall_block<false>(s, w0, w1, dt_incr, wt);
+                        const vec2 *__restrict wf2 = reinterpret_cast<const vec2 *>(wt.f);
+                        for (std::size_t w = w0; w < w1; ++w) {
+                            const std::uint32_t i = wrow[w];
+                            acc2[i - r0] += wf2[w - w0];
+                            if constexpr (E::rotation) acc_t[i - r0] += wt.t[w - w0];
+                            if constexpr (E::energy) disc_diss[i] += wt.diss[w - w0];
                         }
-                        wside[w] = g.side;
-                        const Body &bd = bodies[sg.body[sgi]];
-                        double wvx = 0.0, wvy = 0.0;
-                        if constexpr (E::motion) {
-                            wvx = bd.vx - bd.omega * (g.cy - bd.pivot_y);
-                            wvy = bd.vy + bd.omega * (g.cx - bd.pivot_x);
-                        }
-                        const double dvx = vxi - wvx, dvy = vyi - wvy;
-                        double fn = normal_spring::force(cp.kn, g.overlap);
-                        if constexpr (E::dashpot) {
-                            const double vn = (pvx - wvx) * g.nx + (pvy - wvy) * g.ny;
-                            const double c = normal_dashpot::coefficient(mats[mat[i]].normal_damping_ratio, cp.kn, m);
-                            fn += normal_dashpot::force(c, vn);
-                            if constexpr (E::energy) diss += c * vn * vn * dt_incr;
-                        }
-                        const double tx = -g.ny, ty = g.nx;
-                        double vt = dvx * tx + dvy * ty;
-                        if constexpr (E::rotation) vt -= g.arm * omega[i];
-                        const auto t = tangential_spring::update(wxs[w], vt * dt_incr, cp.ks, bd.friction, fn);
-                        fx += fn * g.nx - t.force * tx;
-                        fy += fn * g.ny - t.force * ty;
-                        if constexpr (E::rotation) tq += g.arm * t.force;
-                        if constexpr (E::energy) diss += t.slip_work;
                     }
-                    acc[2 * (i - r0)] += fx;
-                    acc[2 * (i - r0) + 1] += fy;
-                    if constexpr (E::rotation) acc_t[i - r0] += tq;
-                    if constexpr (E::energy) disc_diss[i] += diss;
                 }
                 // 4. Body forces and the end of the step, vectorised over runs of rows between the
                 //    late rows; a late row's force so far moves to late_acc until every block is

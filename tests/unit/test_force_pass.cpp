@@ -4,6 +4,7 @@
 // blocks, on 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <unordered_map>
@@ -84,6 +85,104 @@ TEST(ForcePass, MatchesABruteForceSumAcrossBlocks) {
         }
         EXPECT_LT(worst, 1e-9 * fmax) << threads << " thread(s), largest force " << fmax << " N/m";
         EXPECT_GT(s.diagnostics().contacts, n);  // the scene really is packed
+    }
+}
+
+// The pass evaluates a block's disc-segment candidates in one vectorised loop and adds each to
+// its disc. On a 6,000-disc lattice (six blocks) cut by a zigzag polyline (shared vertices) and
+// by a free segment of another body, every disc's force at the first evaluation must equal gravity
+// plus K_n (r - d) along the normal for every segment it touches, found here by brute force over
+// all segments with the rules written out plainly (boundaries/wall_contact.hpp): the closest
+// point, a zero-radius cap at a free end, a shared vertex felt once (the segment ending there
+// leaves it to the next, which leaves it to its predecessor's interior when the disc lies beside
+// it). Besides a jittered lattice, one disc sits just outside every vertex and free end, where the
+// vertex is the closest point; the discs' own contacts are summed by brute force too.
+TEST(ForcePass, WallForcesMatchABruteForceSumOverEverySegment) {
+    const std::size_t cols = 300, rows = 20;
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> uj(-0.25, 0.25);
+    std::vector<Disc> discs;
+    for (std::size_t k = 0; k < cols * rows; ++k) discs.push_back({2.6 * (k % cols) + uj(rng), 2.6 * (k / cols) + uj(rng), 1.0});
+    std::vector<double> zigzag;  // vertices every 26 m, alternating between y = 6 and y = 40
+    for (int v = 0; v <= 30; ++v) {
+        zigzag.push_back(26.0 * v - 1.0);
+        zigzag.push_back(v % 2 == 0 ? 6.0 : 40.0);
+        discs.push_back({26.0 * v - 1.0 + uj(rng), v % 2 == 0 ? 5.3 : 40.7, 1.0});  // outside the vertex
+    }
+    discs.push_back({99.4, -3.3, 1.0});  // beyond the free segment's ends
+    discs.push_back({500.5, 52.4, 1.0});
+    const std::size_t n = discs.size();
+    ASSERT_GT(PairList::block_count_for(n), 2u);
+    struct Seg {
+        double ax, ay, bx, by;
+        int prev, next;
+    };
+    std::vector<Seg> segs;
+    for (int v = 0; v < 30; ++v)
+        segs.push_back({zigzag[2 * v], zigzag[2 * v + 1], zigzag[2 * v + 2], zigzag[2 * v + 3], v - 1, v + 1 < 30 ? v + 1 : -1});
+    segs.push_back({100.0, -3.0, 500.0, 52.0, -1, -1});
+    const double kn = 1e7, g = -9.81;
+    // The reference: the force of segment t on disc q, by the rules above.
+    auto closest = [](const Seg &t, double px, double py, double &u) {
+        const double ex = t.bx - t.ax, ey = t.by - t.ay;
+        u = ((px - t.ax) * ex + (py - t.ay) * ey) / (ex * ex + ey * ey);
+        const double uc = std::min(1.0, std::max(0.0, u));
+        return std::pair<double, double>{t.ax + uc * ex, t.ay + uc * ey};
+    };
+    std::vector<double> fx(n, 0.0), fy(n, 0.0);
+    std::size_t touching = 0, at_vertex = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+        const Disc &q = discs[a];
+        fy[a] += disc_mass(q.r) * g;
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const double dx = discs[b].x - q.x, dy = discs[b].y - q.y;
+            const double R = q.r + discs[b].r, d2 = dx * dx + dy * dy;
+            if (d2 >= R * R) continue;
+            const double d = std::sqrt(d2), f = kn * (R - d);
+            fx[a] -= f * dx / d; fy[a] -= f * dy / d;
+            fx[b] += f * dx / d; fy[b] += f * dy / d;
+        }
+        for (const Seg &t : segs) {
+            double u;
+            const auto [cx, cy] = closest(t, q.x, q.y, u);
+            const double dx = q.x - cx, dy = q.y - cy, d = std::hypot(dx, dy);
+            if (d >= q.r) continue;
+            if (u >= 1.0 && t.next >= 0) continue;  // the next segment's vertex
+            if (u <= 0.0 && t.prev >= 0) {
+                double uq;
+                closest(segs[t.prev], q.x, q.y, uq);
+                if (uq > 0.0 && uq < 1.0) continue;  // beside the predecessor's interior
+            }
+            fx[a] += kn * (q.r - d) * dx / d;
+            fy[a] += kn * (q.r - d) * dy / d;
+            ++touching;
+            if (u <= 0.0 || u >= 1.0) ++at_vertex;
+        }
+    }
+    ASSERT_GT(touching, 500u);  // the scene really exercises the walls, their ends and vertices
+    ASSERT_GT(at_vertex, 30u);
+    double fmax = 0.0;
+    for (std::size_t a = 0; a < n; ++a) fmax = std::max(fmax, std::hypot(fx[a], fy[a]));
+    for (int threads : {1, 2}) {
+        SimulationOptions o = options(effect::viscous_damping, g);
+        o.threads = threads;
+        Simulation s(o);
+        s.add_material(material(kn, 0.3 * kn, 0.5));
+        s.add_polyline(s.add_body(0.5), zigzag.data(), zigzag.size() / 2, false);
+        add_segment(s, s.add_body(0.3), segs.back().ax, segs.back().ay, segs.back().bx, segs.back().by);
+        std::vector<std::uint64_t> ids;
+        for (const Disc &q : discs) ids.push_back(add_disc(s, q.x, q.y, q.r));
+        s.step(0);
+        std::unordered_map<std::uint64_t, std::size_t> row;
+        const ParticleStore &p = s.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) row[p.id[i]] = i;
+        double worst = 0.0;
+        for (std::size_t a = 0; a < n; ++a) {
+            const std::size_t i = row.at(ids[a]);
+            worst = std::max(worst, std::hypot(p.fx[i] - fx[a], p.fy[i] - fy[a]));
+        }
+        EXPECT_LT(worst, 1e-9 * fmax) << threads << " thread(s), largest force " << fmax << " N/m";
+        EXPECT_EQ(s.diagnostics().boundary_contacts, touching);
     }
 }
 
