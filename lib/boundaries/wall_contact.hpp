@@ -25,7 +25,8 @@ struct WallGeometry {
 // The geometry of disc (px, py, r) against segment a-b, written as arithmetic and selects only,
 // so that the force pass can evaluate a block's disc-segment candidates in one vectorised loop;
 // the diagnostics call it through wall_geometry below, so both use the one definition. (qa, qb):
-// the predecessor segment, read only when has_prev. Every quantity is computed and the rules
+// the predecessor segment (Segments::pred: the segment itself at a free start), which counts only
+// when has_prev. Every quantity is computed and the rules
 // pick among them; a division or square root of a degenerate case divides by 1 and is discarded.
 //
 // Written for GCC 12's vectoriser, which refuses a loop that returns a struct with 1-byte

@@ -160,8 +160,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // Phase 3 of a block: the force of every disc-segment candidate w in [w0, w1) on its disc,
     // written to the scratch at w - w0, with the candidates' spring histories and sides updated.
     // Branch-free like pair_block (boundaries/wall_contact.hpp), so that it vectorises: whether a
-    // disc touches a wall is as unpredictable as whether it touches a disc, and the scalar loop
-    // with its branches cost as much as five pairs a candidate (docs/performance.md).
+    // disc touches a wall is as unpredictable as whether it touches a disc. In Exp 1 the scalar
+    // loop with its branches took 21-23 ns a candidate (five pairs), this one 13-18 ns
+    // (docs/performance.md).
     template <bool OneMaterial>
     static void wall_block(Simulation &s, std::size_t w0, std::size_t w1, double dt_incr, WallTerms out) {
         const ParticleStore &p = s.p_;
