@@ -47,9 +47,10 @@ struct PairList {
     std::size_t scratch_stride = 0;
     // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
     // row the force collected so far (x and y side by side), from its own pairs, the reactions
-    // of the pairs of its block and its walls, then max_block_rows torques (rotation). Zero between
-    // blocks. A late row's sum moves to late_acc (late_acc_t) at the end of its block and is
-    // completed there.
+    // of the pairs of its block and its walls, then max_block_rows torques (rotation), then the
+    // block's late-row mask (1.0 at a late row while its block is finished). Zero between blocks.
+    // A late row's sum moves to late_acc (late_acc_t) at the end of its block and is completed
+    // there.
     std::size_t scratch_acc = 0;
     std::vector<double> late_acc, late_acc_t;
     // Cross-block pairs (partner j in a later block than row i), numbered in pair order; block b's

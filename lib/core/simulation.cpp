@@ -584,7 +584,8 @@ void Simulation::rebuild() {
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
         // (energy); the block's wall candidates reuse the same space once the row sums have read
-        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators. Slices
+        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators and its
+        // late-row mask (stepper.cpp, step 4). Slices
         // are a multiple of 64 B long, so two threads share at most the cache line where one slice
         // ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
@@ -593,7 +594,7 @@ void Simulation::rebuild() {
         for (std::size_t b = 0; b < nblocks; ++b)
             max_walls = std::max<std::size_t>(max_walls, walls_.start[bs[b + 1]] - walls_.start[bs[b]]);
         pairs_.scratch_acc = (std::max(per_pair * max_pairs, per_wall * max_walls) + 7) / 8 * 8;
-        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 3 : 2) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
+        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 4 : 3) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
         pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
         pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);

@@ -248,14 +248,17 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         }
     }
 
-    // Step 4 of a block for the rows [from, to), none of them late: viscous damping and gravity,
-    // then the end of the step (see pass). acc and acc_t hold row i's collected force at
-    // acc[2(i - base)], acc[2(i - base) + 1] and torque at acc_t[i - base]; they are zeroed.
+    // Step 4 of a block for the rows [from, to): viscous damping and gravity, then the end of the
+    // step (see pass). acc and acc_t hold row i's collected force at acc[2(i - base)],
+    // acc[2(i - base) + 1] and torque at acc_t[i - base]; they are zeroed. With Masked, the rows
+    // whose late[i - base] is not 0 are left alone (their state is not written; they are
+    // finished after every block): a block's late rows then cost a masked lane each instead of
+    // splitting the vectorised loop into a short run with its own remainder at every late row.
     // Its own function with __restrict arrays, so that the loop vectorises.
-    template <bool Drift>
+    template <bool Drift, bool Masked>
     static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double *__restrict acc,
-                           double *__restrict acc_t, std::size_t base, double dt_incr, double kick,
-                           double dt, double &d2max, double &escaped) {
+                           double *__restrict acc_t, const double *__restrict late, std::size_t base,
+                           double dt_incr, double kick, double dt, double &d2max, double &escaped) {
         ParticleStore &p = s.p_;
         double *__restrict x = p.x.data(), *__restrict y = p.y.data();
         double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
@@ -276,6 +279,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 #pragma omp simd reduction(max : d2m) reduction(min : esc)
         for (std::size_t i = from; i < to; ++i) {
             const std::size_t a = i - base;
+            const bool finish = !Masked || late[a] == 0.0;
             double fx = acc[2 * a], fy = acc[2 * a + 1];
             acc[2 * a] = 0.0;
             acc[2 * a + 1] = 0.0;
@@ -284,40 +288,50 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 const double pvx = vx[i] + h * f_x[i] * imi, pvy = vy[i] + h * f_y[i] * imi;
                 fx += viscous_damping::force(nu, pvx);
                 fy += viscous_damping::force(nu, pvy);
-                if constexpr (E::energy) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
+                if constexpr (E::energy) {
+                    if (finish) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
+                }
             }
             fx += mass[i] * gx;
             fy += mass[i] * gy;
-            f_x[i] = fx;
-            f_y[i] = fy;
+            if (finish) {
+                f_x[i] = fx;
+                f_y[i] = fy;
+            }
             const double ax = fx * imi, ay = fy * imi;
             double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
             if constexpr (E::rotation) {
                 const double tq = acc_t[a];
                 acc_t[a] = 0.0;
-                torque[i] = tq;
-                omega[i] += kick * tq * inv_inertia[i];
+                double om = omega[i] + kick * tq * inv_inertia[i];
+                if (finish) torque[i] = tq;
                 if constexpr (Drift) {
-                    omega[i] += hd * tq * inv_inertia[i];
-                    angle[i] += dt * omega[i];
+                    om += hd * tq * inv_inertia[i];
+                    if (finish) angle[i] += dt * om;
                 }
+                if (finish) omega[i] = om;
             }
             if constexpr (Drift) {
                 vxi += hd * ax;
                 vyi += hd * ay;
                 const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
-                x[i] = xi;
-                y[i] = yi;
+                if (finish) {
+                    x[i] = xi;
+                    y[i] = yi;
+                }
                 const double ddx = xi - xb[i], ddy = yi - yb[i];
                 double d2 = ddx * ddx + ddy * ddy;
                 // NaN fails every comparison and so counts as outside.
                 const bool inside = (xi >= xmin) & (xi <= xmax) & (yi >= ymin) & (yi <= ymax);
                 d2 = inside ? d2 : -1.0;
+                d2 = finish ? d2 : 0.0;
                 d2m = d2 > d2m ? d2 : d2m;
                 esc = d2 < esc ? d2 : esc;
             }
-            vx[i] = vxi;
-            vy[i] = vyi;
+            if (finish) {
+                vx[i] = vxi;
+                vy[i] = vyi;
+            }
         }
         d2max = d2m;
         escaped = esc;
@@ -365,6 +379,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
             double *__restrict acc = scratch + pl.scratch_acc;
             double *__restrict acc_t = E::rotation ? acc + 2 * max_rows : nullptr;
+            // The block's late-row mask (1.0 for a late row), after the accumulators; zero between blocks.
+            double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * max_rows;
             vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
 #pragma omp for schedule(static)
             for (std::int64_t b = 0; b < nblocks; ++b) {
@@ -416,25 +432,27 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                     }
                 }
-                // 4. Body forces and the end of the step, vectorised over runs of rows between the
-                //    late rows; a late row's force so far moves to late_acc until every block is
-                //    done.
+                // 4. Body forces and the end of the step, vectorised over the block's rows. A late row
+                //    is masked: its force so far moves to late_acc, to be completed and finished
+                //    after every block is done.
                 double d2m = 0.0, escaped = 0.0;
-                std::uint32_t from = r0;
-                const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0);
-                for (;;) {
-                    const std::uint32_t to = lr != late_rows + nlate && *lr < r1 ? *lr : r1;
-                    finish_run<Drift>(s, from, to, acc, acc_t, r0, dt_incr, kick, dt, d2m, escaped);
-                    if (to == r1) break;
-                    const std::size_t m = static_cast<std::size_t>(lr - late_rows);
-                    late_acc2[m] = acc2[to - r0];
-                    acc2[to - r0] = vec2{0.0, 0.0};
-                    if constexpr (E::rotation) {
-                        late_acc_t[m] = acc_t[to - r0];
-                        acc_t[to - r0] = 0.0;
+                const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0), *le = lr;
+                while (le != late_rows + nlate && *le < r1) ++le;
+                if (lr == le) {
+                    finish_run<Drift, false>(s, r0, r1, acc, acc_t, nullptr, r0, dt_incr, kick, dt, d2m, escaped);
+                } else {
+                    for (const std::uint32_t *q = lr; q != le; ++q) {
+                        const std::size_t m = static_cast<std::size_t>(q - late_rows), a = *q - r0;
+                        late_acc2[m] = acc2[a];
+                        acc2[a] = vec2{0.0, 0.0};
+                        if constexpr (E::rotation) {
+                            late_acc_t[m] = acc_t[a];
+                            acc_t[a] = 0.0;
+                        }
+                        late_mask[a] = 1.0;
                     }
-                    from = to + 1;
-                    ++lr;
+                    finish_run<Drift, true>(s, r0, r1, acc, acc_t, late_mask, r0, dt_incr, kick, dt, d2m, escaped);
+                    for (const std::uint32_t *q = lr; q != le; ++q) late_mask[*q - r0] = 0.0;
                 }
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;
@@ -451,8 +469,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
                 }
                 double d2m = d2max, escaped = 0.0;
-                finish_run<Drift>(s, i, i + 1, late_acc + 2 * m, E::rotation ? late_acc_t + m : nullptr, i,
-                                  dt_incr, kick, dt, d2m, escaped);
+                finish_run<Drift, false>(s, i, i + 1, late_acc + 2 * m, E::rotation ? late_acc_t + m : nullptr,
+                                         nullptr, i, dt_incr, kick, dt, d2m, escaped);
                 d2max = d2m;
                 out |= escaped < 0.0;
             }
