@@ -148,6 +148,11 @@ def grouping_ranks(pool, sizes):
     return ranks
 
 
+def rank_cells(r):
+    """Table cells of one grouping test row: per measure, across / within (m or deg) and the rank."""
+    return " | ".join(f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--base", type=float, default=0.5, help="factor whose seeds give the spread (default 0.5, the draft preset)")
@@ -231,16 +236,14 @@ def main(argv=None) -> int:
                   "among all splits of the pooled runs (1 = the largest).", "",
                   "| ka | factor | " + " | ".join(MEASURES) + " |", "| --- | --- | " + " | ".join("---" for _ in MEASURES) + " |"]
         for r in ens_rows:
-            lines.append(f"| {r['time_ka']} | {r['factor']:g} | " + " | ".join(
-                f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES) + " |")
+            lines.append(f"| {r['time_ka']} | {r['factor']:g} | " + rank_cells(r) + " |")
     if pooled_rows:
         lines += ["", f"All factors together ({a.base:g}, {a.factors}; seeds as above): mean |deviation| across the factors' "
                   "ensembles / within them, and the rank of (across - within) of the partition by factor among all "
                   "partitions of the pooled runs into groups of the same sizes (1 = the largest).", "",
                   "| ka | " + " | ".join(MEASURES) + " |", "| --- | " + " | ".join("---" for _ in MEASURES) + " |"]
         for r in pooled_rows:
-            lines.append(f"| {r['time_ka']} | " + " | ".join(
-                f"{r[m][0]:.1f} / {r[m][1]:.1f}, rank {r[m][2]} of {r[m][3]}" for m in MEASURES) + " |")
+            lines.append(f"| {r['time_ka']} | " + rank_cells(r) + " |")
     lines += ["", "Builds: " + ", ".join(f"factor {f:g} seed {s}: {c}" for (f, s), c in commits.items()) + "."]
     open(base + ".md", "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))

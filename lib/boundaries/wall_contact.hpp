@@ -19,7 +19,6 @@ struct WallGeometry {
     double cx, cy;    // contact point on the segment
     double arm;       // distance from disc centre to the contact point (m)
     std::int8_t side; // side to record for this contact
-    bool touch;       // in contact, and the contact is this segment's (not a neighbour's)
 };
 
 // The geometry of disc (px, py, r) against segment a-b, written as arithmetic and selects only,
@@ -81,9 +80,8 @@ inline bool wall_geometry(const Segments &sg, std::uint32_t s, double px, double
     double side, touch;
     wall_contact(sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s], sg.has_prev[s], sg.has_next[s], sg.ax[q], sg.ay[q], sg.bx[q],
                  sg.by[q], px, py, r, recorded_side, g.nx, g.ny, g.overlap, g.cx, g.cy, g.arm, side, touch);
-    g.touch = touch > 0.0;
     g.side = side > 0.0 ? std::int8_t{1} : std::int8_t{-1};
-    return g.touch;
+    return touch > 0.0;
 }
 
 }  // namespace sedem

@@ -127,18 +127,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 rotation::lever_arms(rad[i], rad[j], delta, ai, aj);
                 vt -= omega[i] * ai + omega[j] * aj;
             }
-            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp), as selects.
-            double xsn = xs[k] + vt * dt_incr;
-            double ft = ks * xsn;
-            const double cap = mu * (fn > 0.0 ? fn : 0.0);
-            const bool slip = std::fabs(ft) > cap;
-            const double capped = std::copysign(cap, ft);
-            if constexpr (E::energy) diss += touch && slip ? capped * (ft - capped) / ks : 0.0;
-            xsn = slip ? capped / ks : xsn;
-            ft = slip ? capped : ft;
-            xsn = touch ? xsn : 0.0;
-            ft = touch ? ft : 0.0;
-            xs[k] = xsn;
+            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp).
+            double ft, slip_work = 0.0;
+            xs[k] = tangential_spring::update<E::energy>(xs[k], vt * dt_incr, ks, mu * (fn > 0.0 ? fn : 0.0), touch,
+                                                         ft, slip_work);
+            if constexpr (E::energy) diss += slip_work;
             const std::size_t m = k - k0;  // the pair's place in the scratch
             pf[2 * m] = -fn * nx + ft * tx;
             pf[2 * m + 1] = -fn * ny + ft * ty;
@@ -226,19 +219,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const double tx = -ny, ty = nx;
             double vt = dvx * tx + dvy * ty;
             if constexpr (E::rotation) vt -= arm * omega[i];
-            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp), as selects;
-            // the wall's friction is its body's.
-            double xsn = wxs[w] + vt * dt_incr;
-            double ft = ks * xsn;
-            const double cap = bfric[b] * (fn > 0.0 ? fn : 0.0);
-            const bool slip = std::fabs(ft) > cap;
-            const double capped = std::copysign(cap, ft);
-            if constexpr (E::energy) diss += touch && slip ? capped * (ft - capped) / ks : 0.0;
-            xsn = slip ? capped / ks : xsn;
-            ft = slip ? capped : ft;
-            xsn = touch ? xsn : 0.0;
-            ft = touch ? ft : 0.0;
-            wxs[w] = xsn;
+            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp); the wall's
+            // friction is its body's.
+            double ft, slip_work = 0.0;
+            wxs[w] = tangential_spring::update<E::energy>(wxs[w], vt * dt_incr, ks, bfric[b] * (fn > 0.0 ? fn : 0.0),
+                                                          touch, ft, slip_work);
+            if constexpr (E::energy) diss += slip_work;
             wside[w] = static_cast<std::int32_t>(touch ? side : 0.0);
             const std::size_t m = w - w0;
             pf[2 * m] = fn * nx - ft * tx;

@@ -8,27 +8,24 @@
 
 namespace sedem::tangential_spring {
 
-struct Result {
-    double force;      // tangential force magnitude along t acting to close xs (N/m)
-    double slip_work;  // work dissipated by slip in this update (J/m), >= 0
-};
-
-// xs: history (m), updated in place. dxs: relative tangential displacement this step (m).
-// fn: normal force (N/m); only its positive part carries friction.
-inline Result update(double &xs, double dxs, double ks, double mu, double fn) {
-    xs += dxs;
-    double ft = ks * xs;
-    const double cap = mu * (fn > 0.0 ? fn : 0.0);
-    double work = 0.0;
-    if (std::fabs(ft) > cap) {
-        const double capped = std::copysign(cap, ft);
-        work = capped * (ft - capped) / ks;  // force times slip distance
-        ft = capped;
-        xs = capped / ks;
-    }
-    return {ft, work};
+// One step of the spring of a contact, as arithmetic and selects so that the force pass's pair
+// and wall loops vectorise: xs is the history before the step (m), dxs the relative tangential
+// displacement of the step (m), cap = mu max(F_n, 0) (N/m), touch whether the contact exists
+// (apart: history and force 0). Returns the new history; ft gets the force along t (N/m), and
+// slip_work, when asked for, the work dissipated by slip (J/m, >= 0; 0 when apart). A K_s of 0
+// computes 0/0 on a branch that is never taken (only slip divides, and with K_s = 0 nothing slips).
+template <bool SlipWork>
+inline double update(double xs, double dxs, double ks, double cap, bool touch, double &ft, double &slip_work) {
+    double xsn = xs + dxs;
+    double f = ks * xsn;
+    const bool slip = std::fabs(f) > cap;
+    const double capped = std::copysign(cap, f);
+    if constexpr (SlipWork) slip_work = touch && slip ? capped * (f - capped) / ks : 0.0;  // force times slip
+    xsn = slip ? capped / ks : xsn;
+    f = slip ? capped : f;
+    ft = touch ? f : 0.0;
+    return touch ? xsn : 0.0;
 }
-
 inline double energy(double ks, double ft) { return ks > 0.0 ? 0.5 * ft * ft / ks : 0.0; }
 
 }  // namespace sedem::tangential_spring

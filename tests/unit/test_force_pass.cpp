@@ -38,6 +38,40 @@ std::vector<Disc> falling(std::size_t n) {
     for (std::size_t k = 0; k < n; ++k) d[k] = {5.4 * (k % 100) + uj(rng), 3.0 + 5.4 * (k / 100) + uj(rng), ur(rng)};
     return d;
 }
+
+// Adds to fx, fy the normal spring force K_n (R - d) of every overlapping pair, by brute force
+// (every tangential spring is unstretched at the first evaluation).
+void add_pair_forces(const std::vector<Disc> &d, double kn, std::vector<double> &fx, std::vector<double> &fy) {
+    for (std::size_t a = 0; a < d.size(); ++a)
+        for (std::size_t b = a + 1; b < d.size(); ++b) {
+            const double dx = d[b].x - d[a].x, dy = d[b].y - d[a].y;
+            const double R = d[a].r + d[b].r, d2 = dx * dx + dy * dy;
+            if (d2 >= R * R) continue;
+            const double dist = std::sqrt(d2), f = kn * (R - dist);
+            fx[a] -= f * dx / dist; fy[a] -= f * dy / dist;
+            fx[b] += f * dx / dist; fy[b] += f * dy / dist;
+        }
+}
+
+double largest_force(const std::vector<double> &fx, const std::vector<double> &fy) {
+    double fmax = 0.0;
+    for (std::size_t a = 0; a < fx.size(); ++a) fmax = std::max(fmax, std::hypot(fx[a], fy[a]));
+    return fmax;
+}
+
+// The largest difference between the simulator's force on each disc (found by its id) and fx, fy.
+double worst_force_error(const Simulation &s, const std::vector<std::uint64_t> &ids, const std::vector<double> &fx,
+                         const std::vector<double> &fy) {
+    std::unordered_map<std::uint64_t, std::size_t> row;
+    const ParticleStore &p = s.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) row[p.id[i]] = i;
+    double worst = 0.0;
+    for (std::size_t a = 0; a < ids.size(); ++a) {
+        const std::size_t i = row.at(ids[a]);
+        worst = std::max(worst, std::hypot(p.fx[i] - fx[a], p.fy[i] - fy[a]));
+    }
+    return worst;
+}
 }  // namespace
 
 // At the first evaluation every tangential spring is unstretched, so each disc's force is gravity
@@ -64,25 +98,10 @@ TEST(ForcePass, MatchesABruteForceSumAcrossBlocks) {
         for (std::size_t a = 0; a < n; ++a) {
             fy[a] += disc_mass(discs[a].r) * g;
             if (discs[a].y < discs[a].r) fy[a] += kn * (discs[a].r - discs[a].y);
-            for (std::size_t b = a + 1; b < n; ++b) {
-                const double dx = discs[b].x - discs[a].x, dy = discs[b].y - discs[a].y;
-                const double R = discs[a].r + discs[b].r, d2 = dx * dx + dy * dy;
-                if (d2 >= R * R) continue;
-                const double d = std::sqrt(d2), f = kn * (R - d);
-                fx[a] -= f * dx / d; fy[a] -= f * dy / d;
-                fx[b] += f * dx / d; fy[b] += f * dy / d;
-            }
         }
-        double fmax = 0.0;
-        for (std::size_t a = 0; a < n; ++a) fmax = std::max(fmax, std::hypot(fx[a], fy[a]));
-        std::unordered_map<std::uint64_t, std::size_t> row;
-        const ParticleStore &p = s.particles();
-        for (std::size_t i = 0; i < p.size(); ++i) row[p.id[i]] = i;
-        double worst = 0.0;
-        for (std::size_t a = 0; a < n; ++a) {
-            const std::size_t i = row.at(ids[a]);
-            worst = std::max(worst, std::hypot(p.fx[i] - fx[a], p.fy[i] - fy[a]));
-        }
+        add_pair_forces(discs, kn, fx, fy);
+        const double fmax = largest_force(fx, fy);
+        const double worst = worst_force_error(s, ids, fx, fy);
         EXPECT_LT(worst, 1e-9 * fmax) << threads << " thread(s), largest force " << fmax << " N/m";
         EXPECT_GT(s.diagnostics().contacts, n);  // the scene really is packed
     }
@@ -130,18 +149,11 @@ TEST(ForcePass, WallForcesMatchABruteForceSumOverEverySegment) {
         return std::pair<double, double>{t.ax + uc * ex, t.ay + uc * ey};
     };
     std::vector<double> fx(n, 0.0), fy(n, 0.0);
+    add_pair_forces(discs, kn, fx, fy);
     std::size_t touching = 0, at_vertex = 0;
     for (std::size_t a = 0; a < n; ++a) {
         const Disc &q = discs[a];
         fy[a] += disc_mass(q.r) * g;
-        for (std::size_t b = a + 1; b < n; ++b) {
-            const double dx = discs[b].x - q.x, dy = discs[b].y - q.y;
-            const double R = q.r + discs[b].r, d2 = dx * dx + dy * dy;
-            if (d2 >= R * R) continue;
-            const double d = std::sqrt(d2), f = kn * (R - d);
-            fx[a] -= f * dx / d; fy[a] -= f * dy / d;
-            fx[b] += f * dx / d; fy[b] += f * dy / d;
-        }
         for (const Seg &t : segs) {
             double u;
             const auto [cx, cy] = closest(t, q.x, q.y, u);
@@ -161,8 +173,7 @@ TEST(ForcePass, WallForcesMatchABruteForceSumOverEverySegment) {
     }
     ASSERT_GT(touching, 500u);  // the scene really exercises the walls, their ends and vertices
     ASSERT_GT(at_vertex, 30u);
-    double fmax = 0.0;
-    for (std::size_t a = 0; a < n; ++a) fmax = std::max(fmax, std::hypot(fx[a], fy[a]));
+    const double fmax = largest_force(fx, fy);
     for (int threads : {1, 2}) {
         SimulationOptions o = options(effect::viscous_damping, g);
         o.threads = threads;
@@ -173,14 +184,7 @@ TEST(ForcePass, WallForcesMatchABruteForceSumOverEverySegment) {
         std::vector<std::uint64_t> ids;
         for (const Disc &q : discs) ids.push_back(add_disc(s, q.x, q.y, q.r));
         s.step(0);
-        std::unordered_map<std::uint64_t, std::size_t> row;
-        const ParticleStore &p = s.particles();
-        for (std::size_t i = 0; i < p.size(); ++i) row[p.id[i]] = i;
-        double worst = 0.0;
-        for (std::size_t a = 0; a < n; ++a) {
-            const std::size_t i = row.at(ids[a]);
-            worst = std::max(worst, std::hypot(p.fx[i] - fx[a], p.fy[i] - fy[a]));
-        }
+        const double worst = worst_force_error(s, ids, fx, fy);
         EXPECT_LT(worst, 1e-9 * fmax) << threads << " thread(s), largest force " << fmax << " N/m";
         EXPECT_EQ(s.diagnostics().boundary_contacts, touching);
     }
