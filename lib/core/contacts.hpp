@@ -17,9 +17,10 @@ struct PairList {
     // late rows: 1,024 costs Scene A 7%), and, when there are several, an even number of them: a
     // thread takes whole blocks, and 3 blocks on 2 threads left one thread idle for up to a third
     // of every pass. The blocks are cut at equal estimated cost, not at equal rows: a row costs
-    // its end of step, its pairs and its wall candidates (the weights below), and the landward
-    // blocks of a delta, which hold the footwall, the fault face and the topsets' walls, have
-    // three times the wall candidates of the others (Exp 1). The cut depends on the list alone,
+    // its end of step, its pairs, its wall candidates and, if it is late, its completion (the
+    // weights below), and the landward blocks of a delta, which hold the footwall, the fault
+    // face and the topsets' walls, have three times the wall candidates of the others and no
+    // late rows (Exp 1). The cut depends on the list alone,
     // never on the threads, so the sums run in the same order on any team. Blocks start at
     // multiples of 8 rows (whole 64-byte lines of each per-disc array).
     static constexpr std::uint32_t small_block_rows = 1024, large_block_rows = 2048;
@@ -29,11 +30,14 @@ struct PairList {
         if (blocks > 1 && blocks % 2 != 0) ++blocks;
         return blocks;
     }
-    // Time of the pass per row, per pair and per disc-segment candidate (ns, measured per phase
-    // in Exp 1 on 2 threads, docs/performance.md; only their ratios matter).
-    static constexpr double row_cost = 3.0, pair_cost = 5.0, wall_candidate_cost = 20.0;
+    // Time of the pass per row, per pair, per disc-segment candidate and per late row (its
+    // completion after the blocks) in ns: a least-squares fit of every block's time per pass to
+    // its counts over 33,000 block layouts of Exp 1's first 250 ka on one thread, 4.4% rms
+    // (docs/performance.md); only their ratios matter.
+    static constexpr double row_cost = 0.8, pair_cost = 4.8, wall_candidate_cost = 7.0, late_row_cost = 28.0;
     std::vector<std::uint32_t> block_start;  // block b: rows [block_start[b], block_start[b + 1])
     std::uint32_t max_block_rows = 0;        // of the current list
+    std::size_t acc_rows = 1;                // accumulator rows in the scratch: max_block_rows and the sink
 
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
@@ -47,28 +51,31 @@ struct PairList {
     std::size_t scratch_stride = 0;
     // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
     // row the force collected so far (x and y side by side), from its own pairs, the reactions
-    // of the pairs of its block and its walls, then max_block_rows torques (rotation), then the
-    // block's late-row mask (1.0 at a late row while its block is finished). Zero between blocks.
+    // of the pairs of its block and its walls, then acc_rows torques (rotation), then the block's
+    // late-row mask (1.0 at a late row while its block is finished); acc_rows is max_block_rows
+    // and one more, the sink, where the row sums put a cross-block pair's reaction (its partner
+    // is not in the block) so that their loop has no branch. Zero between blocks.
     // A late row's sum moves to late_acc (late_acc_t) at the end of its block and is completed
     // there.
     std::size_t scratch_acc = 0;
     std::vector<double> late_acc, late_acc_t;
     // Cross-block pairs (partner j in a later block than row i), numbered in pair order; block b's
-    // are [block_cross[b], block_cross[b+1]). Their forces (x, y interleaved) and partner torques
-    // are kept for the late rows.
-    std::vector<std::uint32_t> block_cross;
+    // are [block_cross[b], block_cross[b+1]), and cross pair c is pair cross_pair[c]. Their forces
+    // (x, y interleaved) and partner torques are kept for the late rows.
+    std::vector<std::uint32_t> block_cross, cross_pair;
     std::vector<double> cross_f, cross_tj;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
-    // cross-block pairs (numbers as above) late_pair[late_start[m] .. late_start[m+1]).
-    std::vector<std::uint32_t> late_rows, late_start, late_pair;
+    // cross-block pairs (numbers as above) late_pair[late_start[m] .. late_start[m+1]). Block b's
+    // late rows are late_rows[block_late[b] .. block_late[b+1]) (block 0 has none).
+    std::vector<std::uint32_t> late_rows, late_start, late_pair, block_late;
 
     std::size_t size() const { return i.size(); }
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(i); add(j); add(start); add(block_start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
-        add(block_cross); add(cross_f); add(cross_tj);
-        add(late_rows); add(late_start); add(late_pair);
+        add(block_cross); add(cross_pair); add(cross_f); add(cross_tj);
+        add(late_rows); add(late_start); add(late_pair); add(block_late);
         return b;
     }
 };

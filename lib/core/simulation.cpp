@@ -539,21 +539,38 @@ void Simulation::rebuild() {
         std::vector<std::uint32_t> &bs = pairs_.block_start;
         bs.assign(nblocks + 1, static_cast<std::uint32_t>(n));
         bs[0] = 0;
-        // Estimated cost of rows [0, r); block b ends at the first multiple of 8 rows whose cost
-        // reaches b / nblocks of the whole.
+        // Estimated cost of rows [0, r), with late_before[r] late rows among them; block b ends at
+        // the first multiple of 8 rows whose cost reaches b / nblocks of the whole. Which rows are
+        // late depends on the cut, so the blocks are cut once without them, and once more with
+        // the late rows that cut makes (they sit at the start of each block but the first, and
+        // move little with the second cut).
+        std::vector<std::uint32_t> late_before(n + 1, 0);
         auto cost_before = [&](std::size_t r) {
             return PairList::row_cost * static_cast<double>(r) + PairList::pair_cost * static_cast<double>(count[r]) +
-                   PairList::wall_candidate_cost * static_cast<double>(walls_.start[r]);
+                   PairList::wall_candidate_cost * static_cast<double>(walls_.start[r]) +
+                   PairList::late_row_cost * static_cast<double>(late_before[r]);
         };
-        const double total = cost_before(n);
-        std::size_t cut = 0;
-        for (std::size_t b = 1; b < nblocks; ++b) {
-            const double goal = total * static_cast<double>(b) / static_cast<double>(nblocks);
-            while (cut < n && cost_before(cut) < goal) cut += 8;
-            bs[b] = static_cast<std::uint32_t>(std::min(cut, n));
+        auto cut_blocks = [&] {
+            const double total = cost_before(n);
+            std::size_t cut = 0;
+            for (std::size_t b = 1; b < nblocks; ++b) {
+                const double goal = total * static_cast<double>(b) / static_cast<double>(nblocks);
+                while (cut < n && cost_before(cut) < goal) cut += 8;
+                bs[b] = static_cast<std::uint32_t>(std::min(cut, n));
+            }
+        };
+        cut_blocks();
+        if (nblocks > 1) {
+            std::vector<std::uint8_t> late(n, 0);
+            for (std::size_t b = 0; b < nblocks; ++b)
+                for (std::size_t k = count[bs[b]]; k < count[bs[b + 1]]; ++k)
+                    if (pairs_.j[k] >= bs[b + 1]) late[pairs_.j[k]] = 1;
+            for (std::size_t r = 0; r < n; ++r) late_before[r + 1] = late_before[r] + late[r];
+            cut_blocks();
         }
         pairs_.max_block_rows = 0;
         for (std::size_t b = 0; b < nblocks; ++b) pairs_.max_block_rows = std::max(pairs_.max_block_rows, bs[b + 1] - bs[b]);
+        pairs_.acc_rows = static_cast<std::size_t>(pairs_.max_block_rows) + 1;  // and the sink (stepper.cpp, step 2)
         // A pair whose partner lies beyond its row's block is a cross-block pair; its partner is late.
         std::vector<std::uint32_t> incoming(n + 1, 0);
         for (std::size_t b = 0; b < nblocks; ++b)
@@ -570,6 +587,7 @@ void Simulation::rebuild() {
         // Cross-block pairs numbered in pair order, block by block; the largest block sizes the
         // threads' scratch.
         pairs_.block_cross.assign(nblocks + 1, 0);
+        pairs_.cross_pair.clear();
         std::uint32_t ncross = 0;
         std::size_t max_pairs = 0;
         for (std::size_t b = 0; b < nblocks; ++b) {
@@ -577,15 +595,23 @@ void Simulation::rebuild() {
             const std::size_t k0 = count[bs[b]], k1 = count[bs[b + 1]];
             max_pairs = std::max(max_pairs, k1 - k0);
             for (std::size_t k = k0; k < k1; ++k)
-                if (pairs_.j[k] >= bs[b + 1]) pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
+                if (pairs_.j[k] >= bs[b + 1]) {
+                    pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
+                    pairs_.cross_pair.push_back(static_cast<std::uint32_t>(k));
+                }
         }
         pairs_.block_cross[nblocks] = ncross;
+        // Each block's late rows (a run of late_rows, which is ascending).
+        pairs_.block_late.assign(nblocks + 1, 0);
+        for (std::size_t b = 0; b <= nblocks; ++b)
+            pairs_.block_late[b] = static_cast<std::uint32_t>(
+                std::lower_bound(pairs_.late_rows.begin(), pairs_.late_rows.end(), bs[b]) - pairs_.late_rows.begin());
         pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
         // (energy); the block's wall candidates reuse the same space once the row sums have read
-        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators and its
-        // late-row mask (stepper.cpp, step 4). Slices
+        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators (one
+        // more row: the sink of the row sums) and its late-row mask (stepper.cpp, step 4). Slices
         // are a multiple of 64 B long, so two threads share at most the cache line where one slice
         // ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
@@ -594,7 +620,7 @@ void Simulation::rebuild() {
         for (std::size_t b = 0; b < nblocks; ++b)
             max_walls = std::max<std::size_t>(max_walls, walls_.start[bs[b + 1]] - walls_.start[bs[b]]);
         pairs_.scratch_acc = (std::max(per_pair * max_pairs, per_wall * max_walls) + 7) / 8 * 8;
-        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 4 : 3) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
+        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 4 : 3) * pairs_.acc_rows + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
         pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
         pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);

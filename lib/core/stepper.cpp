@@ -234,16 +234,18 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         }
     }
 
-    // Step 4 of a block for the rows [from, to): viscous damping and gravity, then the end of the
-    // step (see pass). acc and acc_t hold row i's collected force at acc[2(i - base)],
-    // acc[2(i - base) + 1] and torque at acc_t[i - base]; they are zeroed. With Masked, the rows
-    // whose late[i - base] is not 0 are left alone (their state is not written; they are
-    // finished after every block): a block's late rows then cost a masked lane each instead of
-    // splitting the vectorised loop into a short run with its own remainder at every late row.
-    // Its own function with __restrict arrays, so that the loop vectorises.
-    template <bool Drift, bool Masked>
-    static void finish_run(Simulation &s, std::uint32_t from, std::uint32_t to, double *__restrict acc,
-                           double *__restrict acc_t, const double *__restrict late, std::size_t base,
+    // Step 4 for a run of `count` rows: the rows from, from + 1, ... of a block, or with Indexed
+    // the rows rows[0], rows[1], ... (the late rows, scattered through their blocks): viscous
+    // damping and gravity, then the end of the step (see pass). acc and acc_t hold the a-th row's
+    // collected force at acc[2a], acc[2a + 1] and torque at acc_t[a]; they are zeroed. With
+    // Masked, the rows whose late[a] is not 0 are left alone (their state is not written; they
+    // are finished after every block): a block's late rows then cost a masked lane each instead
+    // of splitting the vectorised loop into a short run with its own remainder at every late
+    // row. Its own function with __restrict arrays, so that the loop vectorises (with Indexed,
+    // by gathers and scatters: a late row finished alone cost 28 ns in Exp 1).
+    template <bool Drift, bool Masked, bool Indexed>
+    static void finish_run(Simulation &s, std::size_t from, std::size_t count, const std::uint32_t *__restrict rows,
+                           double *__restrict acc, double *__restrict acc_t, const double *__restrict late,
                            double dt_incr, double kick, double dt, double &d2max, double &escaped) {
         ParticleStore &p = s.p_;
         double *__restrict x = p.x.data(), *__restrict y = p.y.data();
@@ -263,8 +265,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         // A 64-bit index: with a 32-bit one the compiler must allow for wrap-around and emits
         // gathers and scatters instead of contiguous loads and stores.
 #pragma omp simd reduction(max : d2m) reduction(min : esc)
-        for (std::size_t i = from; i < to; ++i) {
-            const std::size_t a = i - base;
+        for (std::size_t a = 0; a < count; ++a) {
+            const std::size_t i = Indexed ? static_cast<std::size_t>(rows[a]) : from + a;
             const bool finish = !Masked || late[a] == 0.0;
             double fx = acc[2 * a], fy = acc[2 * a + 1];
             acc[2 * a] = 0.0;
@@ -342,17 +344,17 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         vec2 *__restrict late_acc2 = reinterpret_cast<vec2 *>(late_acc);
         vec2 *__restrict cross2 = reinterpret_cast<vec2 *>(pl.cross_f.data());
         double *__restrict cross_tj = pl.cross_tj.data();
-        const std::uint32_t *__restrict block_cross = pl.block_cross.data();
+        const std::uint32_t *__restrict block_cross = pl.block_cross.data(), *__restrict cross_pair = pl.cross_pair.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
-        const std::uint32_t *late_pair = pl.late_pair.data();
+        const std::uint32_t *late_pair = pl.late_pair.data(), *block_late = pl.block_late.data();
 
         const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wrow = wl.row.data();
 
         const std::int64_t n = static_cast<std::int64_t>(p.size());
         const std::uint32_t *__restrict block_start = pl.block_start.data();
-        const std::int64_t nblocks = static_cast<std::int64_t>(pl.block_start.size()) - 1;
-        const std::size_t max_rows = pl.max_block_rows;
-        const std::int64_t nlate = static_cast<std::int64_t>(pl.late_rows.size());
+        // (No lists yet, as before the first build: no blocks.)
+        const std::int64_t nblocks = pl.block_late.empty() ? 0 : static_cast<std::int64_t>(pl.block_start.size()) - 1;
+        const std::size_t acc_rows = pl.acc_rows, sink = acc_rows - 1;
         if (wl.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
 
         double d2max = 0.0;
@@ -362,14 +364,19 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
-            // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
+            // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0]; the sink at `sink`.
             double *__restrict acc = scratch + pl.scratch_acc;
-            double *__restrict acc_t = E::rotation ? acc + 2 * max_rows : nullptr;
+            double *__restrict acc_t = E::rotation ? acc + 2 * acc_rows : nullptr;
             // The block's late-row mask (1.0 for a late row), after the accumulators; zero between blocks.
-            double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * max_rows;
+            double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * acc_rows;
             vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
-#pragma omp for schedule(static)
-            for (std::int64_t b = 0; b < nblocks; ++b) {
+            // A thread's blocks are a fixed run [b_lo, b_hi), and it also finishes their late rows
+            // (below): a late row finished by another thread would move its cache lines to that
+            // core and back every pass (in Exp 1 that made the second thread's first block 19%
+            // dearer than on one thread).
+            const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+            const std::int64_t b_lo = nblocks * t / nt, b_hi = nblocks * (t + 1) / nt;
+            for (std::int64_t b = b_lo; b < b_hi; ++b) {
                 const std::uint32_t r0 = block_start[b], r1 = block_start[b + 1];
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
@@ -378,27 +385,31 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 else pair_block<false>(s, k0, k1, dt_incr, terms);
                 // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
                 //    its force to its row and its reaction to its partner if the partner is in
-                //    this block; else the partner is late and the force is kept for it (below). A
-                //    loop per row would mispredict at the end of every row.
+                //    this block, else to the sink (the partner is late: its force is kept for it
+                //    from a list of the block's cross pairs, below). A loop per row would mispredict
+                //    at the end of every row, and a branch on the partner at every cross pair
+                //    (10% of a landward block's time in Exp 1).
                 {
                     const vec2 *__restrict f2 = reinterpret_cast<const vec2 *>(terms.f);
                     const double *__restrict bti = terms.ti, *__restrict btj = terms.tj, *__restrict bdiss = terms.diss;
-                    std::uint32_t c = block_cross[b];
+                    const std::uint32_t rows = r1 - r0;
                     for (std::size_t m = 0; m < np; ++m) {
                         const std::size_t k = k0 + m;
-                        const std::uint32_t i = pi[k] - r0, j = pj[k] - r0;  // places in the block
+                        const std::uint32_t i = pi[k] - r0, jb = pj[k] - r0;  // places in the block
+                        const std::size_t j = jb < rows ? jb : sink;
                         const vec2 f = f2[m];
                         acc2[i] += f;
                         if constexpr (E::rotation) acc_t[i] += bti[m];
                         if constexpr (E::energy) disc_diss[pi[k]] += bdiss[m];
-                        if (j < r1 - r0) {
-                            acc2[j] -= f;
-                            if constexpr (E::rotation) acc_t[j] += btj[m];
-                        } else {
-                            cross2[c] = f;
-                            if constexpr (E::rotation) cross_tj[c] = btj[m];
-                            ++c;
-                        }
+                        acc2[j] -= f;
+                        if constexpr (E::rotation) acc_t[j] += btj[m];
+                    }
+                    acc2[sink] = vec2{0.0, 0.0};
+                    if constexpr (E::rotation) acc_t[sink] = 0.0;
+                    for (std::uint32_t c = block_cross[b]; c < block_cross[b + 1]; ++c) {
+                        const std::size_t m = cross_pair[c] - k0;
+                        cross2[c] = f2[m];
+                        if constexpr (E::rotation) cross_tj[c] = btj[m];
                     }
                 }
                 // 3. Disc-segment contacts of the block's rows: every candidate's force (vectorised),
@@ -422,10 +433,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 //    is masked: its force so far moves to late_acc, to be completed and finished
                 //    after every block is done.
                 double d2m = 0.0, escaped = 0.0;
-                const std::uint32_t *lr = std::lower_bound(late_rows, late_rows + nlate, r0), *le = lr;
-                while (le != late_rows + nlate && *le < r1) ++le;
+                const std::uint32_t *lr = late_rows + block_late[b], *le = late_rows + block_late[b + 1];
                 if (lr == le) {
-                    finish_run<Drift, false>(s, r0, r1, acc, acc_t, nullptr, r0, dt_incr, kick, dt, d2m, escaped);
+                    finish_run<Drift, false, false>(s, r0, r1 - r0, nullptr, acc, acc_t, nullptr, dt_incr, kick, dt, d2m,
+                                                    escaped);
                 } else {
                     for (const std::uint32_t *q = lr; q != le; ++q) {
                         const std::size_t m = static_cast<std::size_t>(q - late_rows), a = *q - r0;
@@ -437,26 +448,30 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                         late_mask[a] = 1.0;
                     }
-                    finish_run<Drift, true>(s, r0, r1, acc, acc_t, late_mask, r0, dt_incr, kick, dt, d2m, escaped);
+                    finish_run<Drift, true, false>(s, r0, r1 - r0, nullptr, acc, acc_t, late_mask, dt_incr, kick, dt, d2m,
+                                                   escaped);
                     for (const std::uint32_t *q = lr; q != le; ++q) late_mask[*q - r0] = 0.0;
                 }
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;
             }
-            // Late rows: add the forces of pairs from earlier blocks (kept as the force on the
-            // pair's i, so minus here), in a fixed order, then finish them as step 4 does. No
-            // barrier after them: the end of the region is one (a second cost 0.5-1 us a pass).
-#pragma omp for schedule(static) nowait
-            for (std::int64_t m = 0; m < nlate; ++m) {
-                const std::uint32_t i = late_rows[m];
+            // Late rows of this thread's blocks, once every block is done: add the forces of pairs
+            // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
+            // order, then finish them as step 4 does. No barrier after them: the end of the
+            // region is one (a second cost 0.5-1 us a pass).
+#pragma omp barrier
+            const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
+            for (std::int64_t m = m0; m < m1; ++m)
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
                     const std::uint32_t c = late_pair[e];
                     late_acc2[m] -= cross2[c];
                     if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
                 }
+            if (m1 > m0) {
                 double d2m = d2max, escaped = 0.0;
-                finish_run<Drift, false>(s, i, i + 1, late_acc + 2 * m, E::rotation ? late_acc_t + m : nullptr,
-                                         nullptr, i, dt_incr, kick, dt, d2m, escaped);
+                finish_run<Drift, false, true>(s, 0, static_cast<std::size_t>(m1 - m0), late_rows + m0, late_acc + 2 * m0,
+                                               E::rotation ? late_acc_t + m0 : nullptr, nullptr, dt_incr, kick, dt, d2m,
+                                               escaped);
                 d2max = d2m;
                 out |= escaped < 0.0;
             }

@@ -158,14 +158,30 @@ TEST(Neighbours, BlocksAreCutAtEqualCost) {
         return PairList::row_cost * double(r1 - r0) + PairList::pair_cost * double(pl.start[r1] - pl.start[r0]) +
                PairList::wall_candidate_cost * double(wl.start[r1] - wl.start[r0]);
     };
+    // A block's cost with its late rows (the layout's own: every block but the first has some).
+    auto block_cost = [&](std::size_t b) {
+        return cost(bs[b], bs[b + 1]) + PairList::late_row_cost * double(pl.block_late[b + 1] - pl.block_late[b]);
+    };
     double step = 0.0;  // the largest cost of 8 consecutive rows: how finely a cut can fall
     for (std::size_t r = 0; r + 8 <= n; r += 8) step = std::max(step, cost(r, r + 8));
-    const double share = cost(0, n) / double(bs.size() - 1);
+    double total = 0.0;
+    for (std::size_t b = 0; b + 1 < bs.size(); ++b) total += block_cost(b);
+    const double share = total / double(bs.size() - 1);
+    ASSERT_EQ(pl.block_late.size(), bs.size());
+    EXPECT_EQ(pl.block_late[1], 0u) << "the first block has no late rows";
+    for (std::size_t b = 1; b + 1 < bs.size(); ++b) EXPECT_GT(pl.block_late[b + 1], pl.block_late[b]) << "block " << b;
     for (std::size_t b = 0; b + 1 < bs.size(); ++b) {
         if (b > 0) EXPECT_EQ(bs[b] % 8, 0u) << "block " << b;
         EXPECT_LT(bs[b], bs[b + 1]);
-        EXPECT_NEAR(cost(bs[b], bs[b + 1]), share, step) << "block " << b;
+        // The cut is made with the late rows of a first cut without them; a cut that moves by up
+        // to 8 rows changes which rows are late by up to a row of discs (16 here).
+        EXPECT_NEAR(block_cost(b), share, step + 16 * PairList::late_row_cost) << "block " << b;
     }
+    // The first block, which has no late rows, takes more of the other work than the rest: with
+    // the late rows left out of the cut it would get too little.
+    double others = 0.0;
+    for (std::size_t b = 1; b + 1 < bs.size(); ++b) others += cost(bs[b], bs[b + 1]) / double(bs.size() - 2);
+    EXPECT_GT(cost(bs[0], bs[1]), others + step) << "the late rows are not in the cut";
     EXPECT_GT(wl.start[bs[1]], 400u);  // the first block holds many of the posts' candidates
     EXPECT_LT(bs[1] - bs[0], (bs[4] - bs[3]) * 3 / 4) << "the block with the posts is not shorter";
     auto b2 = make(2);
