@@ -30,10 +30,12 @@ struct PairList {
         if (blocks > 1 && blocks % 2 != 0) ++blocks;
         return blocks;
     }
-    // Time of the pass per row, per pair, per disc-segment candidate and per late row (its
-    // completion after the blocks) in ns: a least-squares fit of every block's time per pass to
-    // its counts over 33,000 block layouts of Exp 1's first 250 ka on one thread, 4.4% rms
-    // (docs/performance.md); only their ratios matter.
+    // Time of the pass per row, per pair and per disc-segment candidate in ns: a least-squares
+    // fit of every block's time per pass to its counts over 32,000 block layouts of Exp 1's first
+    // 250 ka on one thread, 4.4% rms (docs/performance.md); only their ratios matter. A late
+    // row's completion after the blocks cost 28 ns finished alone; in one vectorised run it costs
+    // ~5 ns on one thread but ~20 ns on the second of two (its cross-block forces come from the
+    // other core's cache), and 28 still leaves that thread a little the longer (3%).
     static constexpr double row_cost = 0.8, pair_cost = 4.8, wall_candidate_cost = 7.0, late_row_cost = 28.0;
     std::vector<std::uint32_t> block_start;  // block b: rows [block_start[b], block_start[b + 1])
     std::uint32_t max_block_rows = 0;        // of the current list
