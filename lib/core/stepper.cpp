@@ -19,7 +19,8 @@
 // Why finishing a row in place is safe: nothing in its block reads the row after step 1 (rows only
 // read partners j > i, and all of the block's pair forces are computed first), and a row that a
 // pair from an earlier block acts on is "late": its force is completed, and it is finished, after
-// every block is done, from the forces the row sums kept for those cross-block pairs. Blocks do
+// every block is done, from the forces the row sums kept for those cross-block pairs, by the
+// thread that swept its block (each thread sweeps a fixed run of consecutive blocks). Blocks do
 // not depend on the thread count and each is swept in order, so every disc's force is summed in
 // the same order for any number of threads and the result is bitwise identical.
 //
