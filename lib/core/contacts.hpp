@@ -34,12 +34,11 @@ struct PairList {
     // fit of every block's time per pass to its counts over 32,000 block layouts of Exp 1's first
     // 250 ka on one thread, 4.4% rms (docs/performance.md); only their ratios matter. A late
     // row's completion after the blocks cost 28 ns finished alone; in one vectorised run it costs
-    // ~5 ns on one thread but ~20 ns on the second of two (its cross-block forces come from the
+    // ~7 ns on one thread but ~28 ns on the second of two (its cross-block forces come from the
     // other core's cache), and 28 still leaves that thread a little the longer (3%).
     static constexpr double row_cost = 0.8, pair_cost = 4.8, wall_candidate_cost = 7.0, late_row_cost = 28.0;
     std::vector<std::uint32_t> block_start;  // block b: rows [block_start[b], block_start[b + 1])
     std::uint32_t max_block_rows = 0;        // of the current list
-    std::size_t acc_rows = 1;                // accumulator rows in the scratch: max_block_rows and the sink
 
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
@@ -53,18 +52,16 @@ struct PairList {
     std::size_t scratch_stride = 0;
     // The scratch also holds, from scratch_acc on, the accumulators of the block being swept: per
     // row the force collected so far (x and y side by side), from its own pairs, the reactions
-    // of the pairs of its block and its walls, then acc_rows torques (rotation), then the block's
-    // late-row mask (1.0 at a late row while its block is finished); acc_rows is max_block_rows
-    // and one more, the sink, where the row sums put a cross-block pair's reaction (its partner
-    // is not in the block) so that their loop has no branch. Zero between blocks.
+    // of the pairs of its block and its walls, then max_block_rows torques (rotation), then the
+    // block's late-row mask (1.0 at a late row while its block is finished). Zero between blocks.
     // A late row's sum moves to late_acc (late_acc_t) at the end of its block and is completed
     // there.
     std::size_t scratch_acc = 0;
     std::vector<double> late_acc, late_acc_t;
     // Cross-block pairs (partner j in a later block than row i), numbered in pair order; block b's
-    // are [block_cross[b], block_cross[b+1]), and cross pair c is pair cross_pair[c]. Their forces
-    // (x, y interleaved) and partner torques are kept for the late rows.
-    std::vector<std::uint32_t> block_cross, cross_pair;
+    // are [block_cross[b], block_cross[b+1]). Their forces (x, y interleaved) and partner torques
+    // are kept for the late rows.
+    std::vector<std::uint32_t> block_cross;
     std::vector<double> cross_f, cross_tj;
     // Late rows (a pair from an earlier block acts on them), ascending, and for late row m its
     // cross-block pairs (numbers as above) late_pair[late_start[m] .. late_start[m+1]). Block b's
@@ -76,7 +73,7 @@ struct PairList {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(i); add(j); add(start); add(block_start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
-        add(block_cross); add(cross_pair); add(cross_f); add(cross_tj);
+        add(block_cross); add(cross_f); add(cross_tj);
         add(late_rows); add(late_start); add(late_pair); add(block_late);
         return b;
     }

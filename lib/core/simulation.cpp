@@ -570,7 +570,6 @@ void Simulation::rebuild() {
         }
         pairs_.max_block_rows = 0;
         for (std::size_t b = 0; b < nblocks; ++b) pairs_.max_block_rows = std::max(pairs_.max_block_rows, bs[b + 1] - bs[b]);
-        pairs_.acc_rows = static_cast<std::size_t>(pairs_.max_block_rows) + 1;  // and the sink (stepper.cpp, step 2)
         // A pair whose partner lies beyond its row's block is a cross-block pair; its partner is late.
         std::vector<std::uint32_t> incoming(n + 1, 0);
         for (std::size_t b = 0; b < nblocks; ++b)
@@ -587,7 +586,6 @@ void Simulation::rebuild() {
         // Cross-block pairs numbered in pair order, block by block; the largest block sizes the
         // threads' scratch.
         pairs_.block_cross.assign(nblocks + 1, 0);
-        pairs_.cross_pair.clear();
         std::uint32_t ncross = 0;
         std::size_t max_pairs = 0;
         for (std::size_t b = 0; b < nblocks; ++b) {
@@ -595,10 +593,7 @@ void Simulation::rebuild() {
             const std::size_t k0 = count[bs[b]], k1 = count[bs[b + 1]];
             max_pairs = std::max(max_pairs, k1 - k0);
             for (std::size_t k = k0; k < k1; ++k)
-                if (pairs_.j[k] >= bs[b + 1]) {
-                    pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
-                    pairs_.cross_pair.push_back(static_cast<std::uint32_t>(k));
-                }
+                if (pairs_.j[k] >= bs[b + 1]) pairs_.late_pair[slot[pairs_.j[k]]++] = ncross++;
         }
         pairs_.block_cross[nblocks] = ncross;
         // Each block's late rows (a run of late_rows, which is ascending).
@@ -610,8 +605,8 @@ void Simulation::rebuild() {
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
         // (energy); the block's wall candidates reuse the same space once the row sums have read
-        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators (one
-        // more row: the sink of the row sums) and its late-row mask (stepper.cpp, step 4). Slices
+        // the pairs' terms (force (2), torque, dissipation); then the block's accumulators and its
+        // late-row mask (stepper.cpp, step 4). Slices
         // are a multiple of 64 B long, so two threads share at most the cache line where one slice
         // ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);
@@ -620,7 +615,7 @@ void Simulation::rebuild() {
         for (std::size_t b = 0; b < nblocks; ++b)
             max_walls = std::max<std::size_t>(max_walls, walls_.start[bs[b + 1]] - walls_.start[bs[b]]);
         pairs_.scratch_acc = (std::max(per_pair * max_pairs, per_wall * max_walls) + 7) / 8 * 8;
-        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 4 : 3) * pairs_.acc_rows + 7) / 8 * 8;
+        pairs_.scratch_stride = (pairs_.scratch_acc + (rot ? 4 : 3) * static_cast<std::size_t>(pairs_.max_block_rows) + 7) / 8 * 8;
         pairs_.late_acc.assign(2 * pairs_.late_rows.size(), 0.0);
         pairs_.late_acc_t.assign(rot ? pairs_.late_rows.size() : 0, 0.0);
         pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);

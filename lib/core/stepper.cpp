@@ -345,7 +345,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         vec2 *__restrict late_acc2 = reinterpret_cast<vec2 *>(late_acc);
         vec2 *__restrict cross2 = reinterpret_cast<vec2 *>(pl.cross_f.data());
         double *__restrict cross_tj = pl.cross_tj.data();
-        const std::uint32_t *__restrict block_cross = pl.block_cross.data(), *__restrict cross_pair = pl.cross_pair.data();
+        const std::uint32_t *__restrict block_cross = pl.block_cross.data();
         const std::uint32_t *late_rows = pl.late_rows.data(), *late_start = pl.late_start.data();
         const std::uint32_t *late_pair = pl.late_pair.data(), *block_late = pl.block_late.data();
 
@@ -355,7 +355,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict block_start = pl.block_start.data();
         // (No lists yet, as before the first build: no blocks.)
         const std::int64_t nblocks = pl.block_late.empty() ? 0 : static_cast<std::int64_t>(pl.block_start.size()) - 1;
-        const std::size_t acc_rows = pl.acc_rows, sink = acc_rows - 1;
+        const std::size_t max_rows = pl.max_block_rows;
         if (wl.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
 
         double d2max = 0.0;
@@ -365,11 +365,11 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
-            // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0]; the sink at `sink`.
+            // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
             double *__restrict acc = scratch + pl.scratch_acc;
-            double *__restrict acc_t = E::rotation ? acc + 2 * acc_rows : nullptr;
+            double *__restrict acc_t = E::rotation ? acc + 2 * max_rows : nullptr;
             // The block's late-row mask (1.0 for a late row), after the accumulators; zero between blocks.
-            double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * acc_rows;
+            double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * max_rows;
             vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
             // A thread's blocks are a fixed run [b_lo, b_hi), and it also finishes their late rows
             // (below): a late row finished by another thread would move its cache lines to that
@@ -386,31 +386,28 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 else pair_block<false>(s, k0, k1, dt_incr, terms);
                 // 2. Row sums and reactions, in one flat loop over the block's pairs: a pair adds
                 //    its force to its row and its reaction to its partner if the partner is in
-                //    this block, else to the sink (the partner is late: its force is kept for it
-                //    from a list of the block's cross pairs, below). A loop per row would mispredict
-                //    at the end of every row, and a branch on the partner at every cross pair
-                //    (10% of a landward block's time in Exp 1).
+                //    this block; else the partner is late and the force is kept for it (below). A
+                //    loop per row would mispredict at the end of every row. (A branch-free form,
+                //    the reaction of a cross-block pair into a sink row, was no faster in Exp 1.)
                 {
                     const vec2 *__restrict f2 = reinterpret_cast<const vec2 *>(terms.f);
                     const double *__restrict bti = terms.ti, *__restrict btj = terms.tj, *__restrict bdiss = terms.diss;
-                    const std::uint32_t rows = r1 - r0;
+                    std::uint32_t c = block_cross[b];
                     for (std::size_t m = 0; m < np; ++m) {
                         const std::size_t k = k0 + m;
-                        const std::uint32_t i = pi[k] - r0, jb = pj[k] - r0;  // places in the block
-                        const std::size_t j = jb < rows ? jb : sink;
+                        const std::uint32_t i = pi[k] - r0, j = pj[k] - r0;  // places in the block
                         const vec2 f = f2[m];
                         acc2[i] += f;
                         if constexpr (E::rotation) acc_t[i] += bti[m];
                         if constexpr (E::energy) disc_diss[pi[k]] += bdiss[m];
-                        acc2[j] -= f;
-                        if constexpr (E::rotation) acc_t[j] += btj[m];
-                    }
-                    acc2[sink] = vec2{0.0, 0.0};
-                    if constexpr (E::rotation) acc_t[sink] = 0.0;
-                    for (std::uint32_t c = block_cross[b]; c < block_cross[b + 1]; ++c) {
-                        const std::size_t m = cross_pair[c] - k0;
-                        cross2[c] = f2[m];
-                        if constexpr (E::rotation) cross_tj[c] = btj[m];
+                        if (j < r1 - r0) {
+                            acc2[j] -= f;
+                            if constexpr (E::rotation) acc_t[j] += btj[m];
+                        } else {
+                            cross2[c] = f;
+                            if constexpr (E::rotation) cross_tj[c] = btj[m];
+                            ++c;
+                        }
                     }
                 }
                 // 3. Disc-segment contacts of the block's rows: every candidate's force (vectorised),
