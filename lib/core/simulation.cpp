@@ -685,14 +685,31 @@ struct Simulation::Checkpoint {
     bool lists_valid = false, forces_valid = false;
     std::vector<PairHistory> hist_pairs;
     std::vector<WallHistory> hist_walls;
+    bool saved = false;  // holds a whole state (the first save of a run copies everything)
 };
 
 void Simulation::save_checkpoint(Checkpoint &c) const {
-    c.p = p_; c.pairs = pairs_; c.walls = walls_; c.bodies = bodies_; c.segments = segments_;
+    // Between two checks of one run only stepping changes the state, and a step changes the
+    // structure (rows, lists, block layout, the discs' fixed properties) only by rebuilding, which
+    // counts itself. While the structure is the one saved, only what a step moves is copied: at
+    // 10^4 discs that is 0.8 of 2 MB, and the copy every 100 steps was ~2% of Exp 1's time.
+    const bool same_structure = c.saved && lists_valid_ && c.lists_valid && c.rebuilds == rebuilds_ &&
+                                c.p.size() == p_.size() && c.pairs.size() == pairs_.size() && c.walls.size() == walls_.size();
+    if (same_structure) {
+        c.p.x = p_.x; c.p.y = p_.y; c.p.vx = p_.vx; c.p.vy = p_.vy; c.p.fx = p_.fx; c.p.fy = p_.fy;
+        if (p_.rotation) { c.p.angle = p_.angle; c.p.omega = p_.omega; c.p.torque = p_.torque; }
+        if (p_.energy) c.p.dissipated = p_.dissipated;
+        c.pairs.xs = pairs_.xs;
+        c.walls.xs = walls_.xs; c.walls.side = walls_.side;
+    } else {
+        c.p = p_; c.pairs = pairs_; c.walls = walls_;
+        c.hist_pairs = hist_pairs_; c.hist_walls = hist_walls_;
+    }
+    c.saved = true;
+    c.bodies = bodies_; c.segments = segments_;
     c.time = time_; c.skin = skin_; c.dissipated_removed = dissipated_removed_;
     c.steps = steps_; c.lost = lost_; c.rebuilds = rebuilds_;
     c.lists_valid = lists_valid_; c.forces_valid = forces_valid_;
-    c.hist_pairs = hist_pairs_; c.hist_walls = hist_walls_;
 }
 
 void Simulation::restore_checkpoint(const Checkpoint &c) {
@@ -710,53 +727,32 @@ double Simulation::max_speed() const {
     return std::sqrt(v2);
 }
 
-// Non-finite state first (it would poison the other measures), then overlaps, then speeds.
-bool Simulation::check_state(double speed_ref, Instability &f) const {
-    const std::size_t n = p_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        bool ok = finite(p_.x[i]) && finite(p_.y[i]) && finite(p_.vx[i]) && finite(p_.vy[i]);
-        if (p_.rotation) ok = ok && finite(p_.omega[i]);
-        if (!ok) {
-            f.cause = SEDEM_INSTABILITY_NON_FINITE;
-            f.disc_id = p_.id[i];
-            f.value = NAN;
-            f.limit = NAN;
-            return false;
-        }
+namespace {
+// The first k in [lo, hi) with bad(k), or hi: tested 256 at a time by a loop that vectorises (a
+// loop that stops at the first hit does not), and only a chunk with a hit is searched again.
+template <class Bad> std::size_t first_bad(std::size_t lo, std::size_t hi, Bad &&bad) {
+    constexpr std::size_t chunk = 256;
+    for (std::size_t c0 = lo; c0 < hi; c0 += chunk) {
+        const std::size_t c1 = std::min(hi, c0 + chunk);
+        int hits = 0;
+#pragma omp simd reduction(+ : hits)
+        for (std::size_t k = c0; k < c1; ++k) hits += bad(k) ? 1 : 0;
+        if (hits > 0)
+            for (std::size_t k = c0; k < c1; ++k)
+                if (bad(k)) return k;
     }
-    const double lim = opt_.guard_max_overlap_ratio;
-    for (std::size_t k = 0; k < pairs_.size(); ++k) {
-        const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
-        const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-        const double d2 = dx * dx + dy * dy, rmin = std::min(p_.radius[i], p_.radius[j]);
-        const double R = p_.radius[i] + p_.radius[j];
-        // The overlap exceeds lim rmin only if the distance is below R - lim rmin: squares first
-        // (with a margin for rounding; no square root or division for the pairs that pass), the
-        // exact ratio only for the rest. The guard's check runs on the main thread alone.
-        const double cut = (R - lim * rmin) * (1.0 + 1e-9);
-        if (!(cut > 0.0 && d2 < cut * cut)) continue;
-        const double ratio = (R - std::sqrt(d2)) / rmin;
-        if (ratio > lim) {
-            f.cause = SEDEM_INSTABILITY_OVERLAP;
-            f.disc_id = std::min(p_.id[i], p_.id[j]);
-            f.other_id = std::max(p_.id[i], p_.id[j]);
-            f.value = ratio;
-            f.limit = lim;
-            return false;
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) {
-            WallGeometry g;
-            if (!wall_geometry(segments_, walls_.segment[w], p_.x[i], p_.y[i], p_.radius[i], walls_.side[w], g)) continue;
-            if (g.overlap / p_.radius[i] > lim) {
-                f.cause = SEDEM_INSTABILITY_OVERLAP;
-                f.disc_id = p_.id[i];
-                f.value = g.overlap / p_.radius[i];
-                f.limit = lim;
-                return false;
-            }
-        }
+    return hi;
+}
+}  // namespace
+
+// Non-finite state first (it would poison the other measures), then overlaps (pairs, then walls),
+// then speeds; within each, the first disc, pair or candidate in row order. The guard runs every
+// 100 steps, and on the main thread alone its scans were ~1% of Exp 1's time: each thread scans a
+// share of the discs, pairs and wall candidates for the first failure of each kind, and the first
+// over the threads is reported, so the report does not depend on the team. The largest speed
+// (m/s) comes back in speed_max, the next check's reference.
+bool Simulation::check_state(double speed_ref, Instability &f, double &speed_max) const {
+    const std::size_t n = p_.size(), npairs = pairs_.size(), nwalls = walls_.size();
     double vlim = opt_.guard_max_speed;
     if (!(vlim > 0)) {
         double vb = 0.0;
@@ -765,17 +761,109 @@ bool Simulation::check_state(double speed_ref, Instability &f) const {
         const double g = std::hypot(opt_.gravity[0], opt_.gravity[1]);
         vlim = 10.0 * (speed_ref + std::sqrt(2.0 * g * H) + vb + 1.0);
     }
-    // Squares: std::hypot costs 4-11 ns a call here against ~1 ns, and the guard runs every 100 steps.
-    const double vlim2 = vlim * vlim;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
-        if (v2 > vlim2) {
-            f.cause = SEDEM_INSTABILITY_SPEED;
-            f.disc_id = p_.id[i];
-            f.value = std::hypot(p_.vx[i], p_.vy[i]);  // no overflow in the report
-            f.limit = vlim;
-            return false;
+    // Squares: std::hypot costs 4-11 ns a call here against ~1 ns.
+    const double vlim2 = vlim * vlim, lim = opt_.guard_max_overlap_ratio;
+    const double *x = p_.x.data(), *y = p_.y.data(), *vx = p_.vx.data(), *vy = p_.vy.data();
+    const double *r = p_.radius.data(), *omega = p_.omega.data();
+    const std::uint32_t *pi = pairs_.i.data(), *pj = pairs_.j.data();
+    const bool rot = p_.rotation;
+    struct First {
+        std::size_t bad, pair, wall, fast;
+        double v2;
+    };
+    const int nt = team(static_cast<std::int64_t>(n));
+    std::vector<First> first(static_cast<std::size_t>(nt), First{n, npairs, nwalls, n, 0.0});
+#pragma omp parallel num_threads(nt)
+    {
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()), m = static_cast<std::size_t>(omp_get_num_threads());
+        First &mine = first[t];
+        const std::size_t lo = n * t / m, hi = n * (t + 1) / m;
+        // x - x is 0 for a finite x and NaN otherwise (no -ffast-math here), and vectorises.
+        mine.bad = first_bad(lo, hi, [&](std::size_t i) {
+            const double z = (x[i] - x[i]) + (y[i] - y[i]) + (vx[i] - vx[i]) + (vy[i] - vy[i]) + (rot ? omega[i] - omega[i] : 0.0);
+            return !(z == 0.0);
+        });
+        if (mine.bad == hi) mine.bad = n;
+        // The overlap exceeds lim rmin only if the distance is below R - lim rmin: squares first
+        // (with a margin for rounding; no square root or division for the pairs that pass), the
+        // exact ratio only for the rest.
+        auto overlapping = [&](std::size_t k) {
+            const std::uint32_t i = pi[k], j = pj[k];
+            const double dx = x[j] - x[i], dy = y[j] - y[i];
+            const double d2 = dx * dx + dy * dy, rmin = std::min(r[i], r[j]);
+            const double cut = (r[i] + r[j] - lim * rmin) * (1.0 + 1e-9);
+            return cut > 0.0 && d2 < cut * cut;
+        };
+        const std::size_t k_hi = npairs * (t + 1) / m;
+        for (std::size_t k = npairs * t / m; k < k_hi; ++k) {
+            k = first_bad(k, k_hi, overlapping);
+            if (k == k_hi) break;
+            const std::uint32_t i = pi[k], j = pj[k];
+            const double dx = x[j] - x[i], dy = y[j] - y[i];
+            if ((r[i] + r[j] - std::sqrt(dx * dx + dy * dy)) / std::min(r[i], r[j]) > lim) {
+                mine.pair = k;
+                break;
+            }
         }
+        const std::size_t w_hi = nwalls * (t + 1) / m;
+        for (std::size_t w = nwalls * t / m; w < w_hi; ++w) {
+            const std::uint32_t i = walls_.row[w];
+            WallGeometry g;
+            if (wall_geometry(segments_, walls_.segment[w], x[i], y[i], r[i], walls_.side[w], g) && g.overlap / r[i] > lim) {
+                mine.wall = w;
+                break;
+            }
+        }
+        double v2max = 0.0;
+#pragma omp simd reduction(max : v2max)
+        for (std::size_t i = lo; i < hi; ++i) {
+            const double v2 = vx[i] * vx[i] + vy[i] * vy[i];
+            v2max = v2 > v2max ? v2 : v2max;
+        }
+        mine.v2 = v2max;
+        if (v2max > vlim2) mine.fast = first_bad(lo, hi, [&](std::size_t i) { return vx[i] * vx[i] + vy[i] * vy[i] > vlim2; });
+    }
+    First all{n, npairs, nwalls, n, 0.0};
+    for (const First &e : first) {
+        all.bad = std::min(all.bad, e.bad); all.pair = std::min(all.pair, e.pair);
+        all.wall = std::min(all.wall, e.wall); all.fast = std::min(all.fast, e.fast);
+        all.v2 = std::max(all.v2, e.v2);
+    }
+    speed_max = std::sqrt(all.v2);
+    if (all.bad < n) {
+        f.cause = SEDEM_INSTABILITY_NON_FINITE;
+        f.disc_id = p_.id[all.bad];
+        f.value = NAN;
+        f.limit = NAN;
+        return false;
+    }
+    if (all.pair < npairs) {
+        const std::uint32_t i = pi[all.pair], j = pj[all.pair];
+        const double dx = x[j] - x[i], dy = y[j] - y[i];
+        f.cause = SEDEM_INSTABILITY_OVERLAP;
+        f.disc_id = std::min(p_.id[i], p_.id[j]);
+        f.other_id = std::max(p_.id[i], p_.id[j]);
+        f.value = (r[i] + r[j] - std::sqrt(dx * dx + dy * dy)) / std::min(r[i], r[j]);
+        f.limit = lim;
+        return false;
+    }
+    if (all.wall < nwalls) {
+        const std::uint32_t i = walls_.row[all.wall];
+        WallGeometry g;
+        wall_geometry(segments_, walls_.segment[all.wall], x[i], y[i], r[i], walls_.side[all.wall], g);
+        f.cause = SEDEM_INSTABILITY_OVERLAP;
+        f.disc_id = p_.id[i];
+        f.value = g.overlap / r[i];
+        f.limit = lim;
+        return false;
+    }
+    if (all.fast < n) {
+        const std::size_t i = all.fast;
+        f.cause = SEDEM_INSTABILITY_SPEED;
+        f.disc_id = p_.id[i];
+        f.value = std::hypot(vx[i], vy[i]);  // no overflow in the report
+        f.limit = vlim;
+        return false;
     }
     return true;
 }
@@ -790,7 +878,8 @@ void Simulation::run(std::uint64_t n, double dt) {
     Checkpoint good;
     run_unguarded(0, dt);  // lists and forces of the starting state
     Instability found;
-    if (!check_state(max_speed(), found)) {
+    double speed_ref = 0.0;
+    if (!check_state(max_speed(), found, speed_ref)) {
         found.restored_step = steps_;
         found.step = steps_;
         found.time = time_;
@@ -800,7 +889,6 @@ void Simulation::run(std::uint64_t n, double dt) {
              " at disc ", found.disc_id, ", value ", found.value, ", limit ", found.limit, ")");
     }
     save_checkpoint(good);
-    double speed_ref = max_speed();
     std::uint64_t done = 0;
     while (done < n) {
         const std::uint64_t chunk = std::min(every, n - done);
@@ -816,7 +904,8 @@ void Simulation::run(std::uint64_t n, double dt) {
             ok = false;
         }
         in_guarded_run_ = false;
-        if (ok) ok = check_state(speed_ref, found);
+        double speed_now = 0.0;
+        if (ok) ok = check_state(speed_ref, found, speed_now);
         if (!ok) {
             found.step = steps_;
             found.time = time_;
@@ -840,7 +929,7 @@ void Simulation::run(std::uint64_t n, double dt) {
             throw Error(SEDEM_ERR_INSTABILITY, os.str());
         }
         done += chunk;
-        speed_ref = max_speed();
+        speed_ref = speed_now;
         if (done < n) save_checkpoint(good);
     }
 }

@@ -115,7 +115,7 @@ private:
     struct Checkpoint;
     void save_checkpoint(Checkpoint &c) const;
     void restore_checkpoint(const Checkpoint &c);
-    bool check_state(double speed_ref, Instability &found) const;
+    bool check_state(double speed_ref, Instability &found, double &speed_max) const;
     double max_speed() const;
     void rebuild();
     void snapshot_history();  // key live contacts by disc ids before rows change

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -157,6 +158,59 @@ TEST(HardCases, GuardStopsAForcedInstability) {
     ASSERT_EQ(s.disc_count(), 1u);
     EXPECT_TRUE(std::isfinite(s.particles().x[0]) && std::isfinite(s.particles().vx[0]));
     EXPECT_LT(std::fabs(s.particles().x[0]), r);  // still between the walls
+}
+
+// The guard goes back to the state of its last check that passed, whole: after the first check
+// of a run it copies only what a step changes while nothing was rebuilt (save_checkpoint), so a
+// stale copy of any of it would show here. A triangular pile of 11 discs (rotation, friction,
+// damping) is let go touching in a box, its contacts just closed, and compresses under gravity at a
+// small time step; with an overlap limit of 1% of a radius (its rest overlap is ~2%) the guard
+// stops it some checks later, without a rebuild in between. The state it is back at equals,
+// bitwise, that of the same pile stepped to that step with the default limit.
+TEST(HardCases, GuardRestoresTheWholeStateOfItsLastPassingCheck) {
+    auto pile = [](double overlap_limit) {
+        SimulationOptions o = options(effect::rotation | effect::viscous_damping, -9.81, 0.05);
+        o.guard_max_overlap_ratio = overlap_limit;
+        auto s = std::make_unique<Simulation>(o);
+        s->add_material(material(1e7, 5e6, 0.5));
+        box(*s, 8, 10);
+        const double h = std::sqrt(3.0);
+        for (double x : {1.0, 3.0, 5.0, 7.0}) add_disc(*s, x, 1.0, 1.0);
+        for (double x : {2.0, 4.0, 6.0}) add_disc(*s, x, 1.0 + h, 1.0);
+        for (double x : {1.0, 3.0, 5.0, 7.0}) add_disc(*s, x, 1.0 + 2 * h, 1.0);
+        s->set_time_step(2 * M_PI * std::sqrt(disc_mass(1.0) / 1e7) / 2000);  // 2,000 steps a contact period
+        return s;
+    };
+    auto b = pile(0.01);
+    try {
+        b->step(5000);
+        FAIL() << "the overlap limit was never reached";
+    } catch (const Error &e) {
+        ASSERT_EQ(e.status, SEDEM_ERR_INSTABILITY) << e.what();
+    }
+    const Instability f = b->instability();
+    EXPECT_EQ(f.cause, SEDEM_INSTABILITY_OVERLAP);
+    ASSERT_GE(f.restored_step, 300u);  // several checks passed (partial copies) before it
+    ASSERT_EQ(b->step_count(), f.restored_step);
+    auto a = pile(2.0);
+    a->step(f.restored_step);
+    EXPECT_EQ(a->rebuild_count(), 1u);  // only the first build: every later copy was a partial one
+    EXPECT_EQ(b->rebuild_count(), 1u);
+    const ParticleStore &pa = a->particles(), &pb = b->particles();
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        EXPECT_EQ(pa.id[i], pb.id[i]);
+        EXPECT_EQ(pa.x[i], pb.x[i]); EXPECT_EQ(pa.y[i], pb.y[i]);
+        EXPECT_EQ(pa.vx[i], pb.vx[i]); EXPECT_EQ(pa.vy[i], pb.vy[i]);
+        EXPECT_EQ(pa.fx[i], pb.fx[i]); EXPECT_EQ(pa.fy[i], pb.fy[i]);
+        EXPECT_EQ(pa.omega[i], pb.omega[i]); EXPECT_EQ(pa.angle[i], pb.angle[i]); EXPECT_EQ(pa.torque[i], pb.torque[i]);
+    }
+    EXPECT_EQ(a->time(), b->time());
+    // The contacts' tangential springs (in the elastic energy) came back too: they are loaded.
+    const Diagnostics da = a->diagnostics(), db = b->diagnostics();
+    EXPECT_EQ(da.elastic, db.elastic);
+    EXPECT_GT(da.contacts, 10u);
+    EXPECT_GT(da.boundary_contacts, 4u);
 }
 
 // The guard's overlap limit is a ratio to the smaller radius, exact at the limit: two discs (radii
