@@ -61,18 +61,19 @@ struct ParticleStore {
         return n - w;
     }
 
-    // Reorder rows so that new row k is old row order[k].
-    void permute(const std::vector<std::uint32_t> &order) {
-        permute_one(x, order); permute_one(y, order); permute_one(vx, order); permute_one(vy, order);
-        permute_one(fx, order); permute_one(fy, order); permute_one(radius, order);
-        permute_one(mass, order); permute_one(inv_mass, order); permute_one(created, order);
-        permute_one(id, order); permute_one(material, order);
-        permute_one(x_built, order); permute_one(y_built, order);
-        if (rotation) {
-            permute_one(angle, order); permute_one(omega, order); permute_one(torque, order);
-            permute_one(inv_inertia, order);
+    // Reorder rows so that new row k is old row order[k], the arrays shared out among `team`
+    // threads (each array is permuted whole by one of them).
+    void permute(const std::vector<std::uint32_t> &order, int team = 1) {
+        std::vector<double> *d[17] = {&x, &y, &vx, &vy, &fx, &fy, &radius, &mass, &inv_mass, &created, &x_built, &y_built};
+        int nd = 12;
+        if (rotation) { d[nd++] = &angle; d[nd++] = &omega; d[nd++] = &torque; d[nd++] = &inv_inertia; }
+        if (energy) d[nd++] = &dissipated;
+#pragma omp parallel for num_threads(team) schedule(dynamic, 1)
+        for (int k = 0; k < nd + 2; ++k) {
+            if (k < nd) permute_one(*d[k], order);
+            else if (k == nd) permute_one(id, order);
+            else permute_one(material, order);
         }
-        if (energy) permute_one(dissipated, order);
     }
 
     std::size_t memory_bytes() const {

@@ -255,11 +255,12 @@ void Simulation::remove_discs(std::size_t n, const std::uint64_t *ids) {
 }
 
 // ---------------------------------------------------------------------------------------------
-bool Simulation::needs_rebuild(double max_disc_disp) const {
-    if (2.0 * max_disc_disp > skin_) return true;
-    if ((opt_.effects & effect::body_motion) && segments_.size() > 0)
-        return max_disc_disp + segments_.max_displacement() > skin_;
-    return false;
+double Simulation::segment_displacement() const {
+    return (opt_.effects & effect::body_motion) && segments_.size() > 0 ? segments_.max_displacement() : 0.0;
+}
+
+bool Simulation::needs_rebuild(double max_disc_disp, double segment_disp) const {
+    return 2.0 * max_disc_disp > skin_ || max_disc_disp + segment_disp > skin_;
 }
 
 void Simulation::snapshot_history() {
@@ -394,7 +395,7 @@ void Simulation::rebuild() {
         for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
         std::vector<std::uint32_t> order(n), fill(cell_start.begin(), cell_start.end() - 1);
         for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
-        p_.permute(order);
+        p_.permute(order, team(static_cast<std::int64_t>(n)));
         if (by_row) {
             std::vector<std::uint32_t> moved(n);
             for (std::size_t k = 0; k < n; ++k) moved[k] = origin[order[k]];
@@ -490,8 +491,7 @@ void Simulation::rebuild() {
             const double dx = x[i] - cx, dy = y[i] - cy, R = r[i] + skin_;
             return dx * dx + dy * dy < R * R;
         };
-        std::vector<std::uint32_t> live;
-        auto wscan = [&](std::size_t i, auto &&emit) {
+        auto wscan = [&](std::size_t i, std::vector<std::uint32_t> &live, auto &&emit) {
             const std::size_t c = cell_y(y[i]) * nx + cell_x(x[i]);
             for (std::uint32_t e = seg_start[c]; e < seg_start[c + 1]; ++e)
                 if (in_range(i, seg_list[e])) emit(seg_list[e]);
@@ -511,16 +511,26 @@ void Simulation::rebuild() {
             for (; it != old_walls.end() && it->id == p_.id[i]; ++it)
                 if (!in_range(i, it->seg)) emit(it->seg);
         };
-        for (std::size_t i = 0; i < n; ++i) {
-            std::uint32_t c = 0;
-            wscan(i, [&](std::uint32_t) { ++c; });
-            walls_.start[i + 1] = walls_.start[i] + c;
+        // One scan, as for the pairs: each thread keeps its rows' candidates, joined in row order.
+        std::vector<std::vector<std::uint32_t>> wfound(static_cast<std::size_t>(scan_team));
+        std::vector<std::size_t> wrange(static_cast<std::size_t>(scan_team) + 1, n);
+#pragma omp parallel num_threads(scan_team)
+        {
+            const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+            const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+            const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+            wrange[t] = lo;
+            std::vector<std::uint32_t> &mine = wfound[t], live;
+            for (std::size_t i = lo; i < hi; ++i) {
+                const std::size_t before = mine.size();
+                wscan(i, live, [&](std::uint32_t sgi) { mine.push_back(sgi); });
+                walls_.start[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+            }
         }
+        for (std::size_t i = 0; i < n; ++i) walls_.start[i + 1] += walls_.start[i];
         walls_.segment.resize(walls_.start[n]);
-        for (std::size_t i = 0; i < n; ++i) {
-            std::uint32_t w = walls_.start[i];
-            wscan(i, [&](std::uint32_t s) { walls_.segment[w++] = s; });
-        }
+        for (std::size_t t = 0; t < wfound.size(); ++t)
+            std::copy(wfound[t].begin(), wfound[t].end(), walls_.segment.begin() + walls_.start[wrange[t]]);
     }
     walls_.xs.assign(walls_.segment.size(), 0.0);
     walls_.side.assign(walls_.segment.size(), 0);
@@ -636,7 +646,9 @@ void Simulation::rebuild() {
                     }
             }
         }
-        for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for num_threads(team(sn)) schedule(static)
+        for (std::int64_t ii = 0; ii < sn; ++ii) {
+            const std::size_t i = static_cast<std::size_t>(ii);
             const std::uint32_t o = origin[i];
             for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
                 for (std::uint32_t e = old_wstart[o]; e < old_wstart[o + 1]; ++e)

@@ -119,7 +119,10 @@ private:
     double max_speed() const;
     void rebuild();
     void snapshot_history();  // key live contacts by disc ids before rows change
-    bool needs_rebuild(double max_disc_disp) const;
+    // Whether a disc that moved max_disc_disp (m) since the last build, or a wall segment that
+    // moved segment_disp (m; segment_displacement()), may have closed the skin.
+    bool needs_rebuild(double max_disc_disp, double segment_disp) const;
+    double segment_displacement() const;  // 0 without body motion
 
     SimulationOptions opt_;
     int threads_ = 1;

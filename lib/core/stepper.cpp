@@ -330,8 +330,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     //   v += kick F/m                         (the end of the current step)
     //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
     // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
-    template <bool Drift>
-    static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
+    //
+    // pass_share is one thread's part of a pass, called by every thread of a parallel region
+    // (the bodies' pose, body_arrays_, already set for it). Once every thread's blocks are done,
+    // thread 0 calls between() (the serial work before the next step: nothing after that point
+    // reads the bodies) while the threads finish their late rows; the caller's barrier ends the
+    // pass. d2max and out collect what the thread's drifts found.
+    template <bool Drift, class Between>
+    static void pass_share(Simulation &s, double dt_incr, double kick, double dt, double &d2max, int &out,
+                           Between &&between) {
         ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
         const WallList &wl = s.walls_;
@@ -356,13 +363,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         // (No lists yet, as before the first build: no blocks.)
         const std::int64_t nblocks = pl.block_late.empty() ? 0 : static_cast<std::int64_t>(pl.block_start.size()) - 1;
         const std::size_t max_rows = pl.max_block_rows;
-        if (wl.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
-
-        double d2max = 0.0;
-        int out = 0;
-#pragma omp parallel num_threads(s.team(n)) reduction(max : d2max) reduction(| : out)
+        (void)n;
         {
-            const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
             // The block's accumulators: row i's at acc[2(i - r0)], acc_t[i - r0].
@@ -458,6 +460,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // order, then finish them as step 4 does. No barrier after them: the end of the
             // region is one (a second cost 0.5-1 us a pass).
 #pragma omp barrier
+            if (t == 0) between();
             const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
             for (std::int64_t m = m0; m < m1; ++m)
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
@@ -473,6 +476,22 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 d2max = d2m;
                 out |= escaped < 0.0;
             }
+        }
+    }
+
+    // One pass in its own parallel region.
+    template <bool Drift> static Reach pass(Simulation &s, double dt_incr, double kick, double dt) {
+        if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
+        double d2max = 0.0;
+        int out = 0;
+#pragma omp parallel num_threads(s.team(static_cast<std::int64_t>(s.p_.size()))) reduction(max : d2max) reduction(| : out)
+        {
+            const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
+            double d2 = 0.0;
+            int o = 0;
+            pass_share<Drift>(s, dt_incr, kick, dt, d2, o, [] {});
+            d2max = d2 > d2max ? d2 : d2max;
+            out |= o;
         }
         return {d2max, out};
     }
@@ -517,16 +536,71 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 
     static void forces(Simulation &s) { pass<false>(s, 0.0, 0.0, 0.0); }
 
+    // Step k: the bodies move, the lists are rebuilt if a disc or a wall may have closed the
+    // skin, then the pass (the last of a run without the next step's drift). The passes between
+    // two rebuilds (~340 steps in a delta) run in one parallel region: a region per pass cost a
+    // fork per step besides its barriers. The serial work between passes (the bodies) is done by
+    // thread 0 inside the pass (between, in pass_share) and each thread then decides from the
+    // same shared figures whether a rebuild is due, so all leave the region together.
     static void run(Simulation &s, std::uint64_t nsteps, double dt) {
         const double h = 0.5 * dt;
         Reach reach = drift(s, dt);
-        for (std::uint64_t step = 0; step < nsteps; ++step) {
-            if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
-            s.time_ += dt;
-            ++s.steps_;
-            if (reach.out || s.needs_rebuild(std::sqrt(reach.d2max))) s.rebuild();
-            if (step + 1 < nsteps) reach = pass<true>(s, dt, h, dt);
-            else pass<false>(s, dt, h, 0.0);
+        bool moved = false;  // the bodies have moved for step k already (by the region that ended)
+        std::uint64_t k = 0;
+        while (k < nsteps) {
+            if (!moved) {
+                if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
+                s.time_ += dt;
+                ++s.steps_;
+            }
+            if (reach.out || s.needs_rebuild(std::sqrt(reach.d2max), s.segment_displacement())) s.rebuild();
+            const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
+            // Each thread's finding of the last pass, on its own cache line.
+            struct alignas(64) Slot {
+                double d2max;
+                int out;
+            };
+            std::vector<Slot> slot(static_cast<std::size_t>(team));
+            double seg_disp = 0.0;            // the walls' displacement since the build, after they moved
+            std::uint64_t resume = nsteps;    // where the next region starts (nsteps: the run is done)
+            if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
+#pragma omp parallel num_threads(team)
+            {
+                const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
+                const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+                for (std::uint64_t q = k;; ++q) {
+                    const bool last = q + 1 == nsteps;
+                    auto between = [&] {  // the next step's bodies (thread 0)
+                        if (last) return;
+                        if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
+                        s.time_ += dt;
+                        ++s.steps_;
+                        seg_disp = s.segment_displacement();
+                        if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
+                    };
+                    double d2 = 0.0;
+                    int o = 0;
+                    if (last) pass_share<false>(s, dt, h, 0.0, d2, o, between);
+                    else pass_share<true>(s, dt, h, dt, d2, o, between);
+                    slot[t] = {d2, o};
+#pragma omp barrier
+                    if (last) break;
+                    Reach r;
+                    for (const Slot &e : slot) {
+                        r.d2max = e.d2max > r.d2max ? e.d2max : r.d2max;
+                        r.out |= e.out;
+                    }
+                    if (r.out || s.needs_rebuild(std::sqrt(r.d2max), seg_disp)) {
+                        if (t == 0) {
+                            resume = q + 1;
+                            reach = r;
+                        }
+                        break;
+                    }
+                }
+            }
+            k = resume;
+            moved = true;
         }
     }
 };
