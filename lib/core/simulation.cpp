@@ -704,7 +704,8 @@ void Simulation::save_checkpoint(Checkpoint &c) const {
     // Between two checks of one run only stepping changes the state, and a step changes the
     // structure (rows, lists, block layout, the discs' fixed properties) only by rebuilding, which
     // counts itself. While the structure is the one saved, only what a step moves is copied: at
-    // 10^4 discs that is 0.8 of 2 MB, and the copy every 100 steps was ~2% of Exp 1's time.
+    // 10^4 discs about 0.7 of 1.9 MB (with the check, the whole copy every 100 steps had been
+    // ~4% of a two-thread pass in Exp 1, on the main thread alone: docs/performance.md).
     const bool same_structure = c.saved && lists_valid_ && c.lists_valid && c.rebuilds == rebuilds_ &&
                                 c.p.size() == p_.size() && c.pairs.size() == pairs_.size() && c.walls.size() == walls_.size();
     if (same_structure) {

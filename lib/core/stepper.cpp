@@ -14,7 +14,8 @@
 //   4. end of step   gravity [+ viscous damping], the closing half-kick v += dt/2 F/m, then the next
 //                    step's half-kick and drift v += dt/2 F/m, x += dt v [+ rotation]; vectorised
 // Between passes the bodies move and the neighbour list is rebuilt when the displacement since the
-// last build may close the skin.
+// last build may close the skin; the passes from one rebuild to the next share one parallel region
+// (run, below).
 //
 // Why finishing a row in place is safe: nothing in its block reads the row after step 1 (rows only
 // read partners j > i, and all of the block's pair forces are computed first), and a row that a
@@ -358,12 +359,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 
         const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wrow = wl.row.data();
 
-        const std::int64_t n = static_cast<std::int64_t>(p.size());
         const std::uint32_t *__restrict block_start = pl.block_start.data();
         // (No lists yet, as before the first build: no blocks.)
         const std::int64_t nblocks = pl.block_late.empty() ? 0 : static_cast<std::int64_t>(pl.block_start.size()) - 1;
         const std::size_t max_rows = pl.max_block_rows;
-        (void)n;
         {
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
@@ -457,8 +456,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             }
             // Late rows of this thread's blocks, once every block is done: add the forces of pairs
             // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
-            // order, then finish them as step 4 does. No barrier after them: the end of the
-            // region is one (a second cost 0.5-1 us a pass).
+            // order, then finish them as step 4 does. No barrier after them: the caller's ends
+            // the pass (a second cost 0.5-1 us a pass).
 #pragma omp barrier
             if (t == 0) between();
             const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
