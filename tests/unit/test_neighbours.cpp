@@ -283,6 +283,53 @@ TEST(Neighbours, RunOfNStepsEqualsNRunsOfOneStep) {
     }
 }
 
+// The same with moving walls, on two threads: the passes between two rebuilds share one parallel
+// region, whose thread 0 moves the bodies for the next step inside the pass, and every thread
+// decides from the same figures when to leave it for a rebuild (stepper.cpp). A gas of 2,200 discs
+// (two threads' worth) in a closed box that slides and turns faster than they move (so that the
+// walls call for most rebuilds), stepped 3,000 times one at a time and in one call on two threads,
+// and in one call on one thread: the same state, bitwise, the same rebuilds and the same walls.
+// (Fails if the region's rebuild test leaves out the walls' displacement, or thread 0 does not
+// move them: checked.)
+TEST(Neighbours, RunOfNStepsEqualsNRunsOfOneStepWithMovingWallsOnTwoThreads) {
+    auto make = [](int threads) {
+        SimulationOptions o = options(effect::body_motion | effect::viscous_damping, 0.0, 1.0);
+        o.guard_interval_steps = 0;
+        o.threads = threads;
+        o.domain_min[0] = o.domain_min[1] = -400;
+        o.domain_max[0] = o.domain_max[1] = 400;
+        auto s = std::make_unique<Simulation>(o);
+        s->add_material(material(1e7, 2e6, 0.5));
+        const int b = s->add_body(0.4);
+        const double box[8] = {-80, 0, 80, 0, 80, 150, -80, 150};
+        s->add_polyline(b, box, 4, true);
+        s->set_body_motion(b, 2.0, -0.5, 0.003, 0.0, 75.0);
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> ur(0.8, 1.2), uv(-0.1, 0.1);
+        for (int k = 0; k < 2200; ++k) {
+            const double x = -77 + 2.8 * (k % 55), y = 2 + 3.5 * (k / 55);
+            add_disc(*s, x, y, ur(rng), 0, uv(rng), uv(rng));
+        }
+        return s;
+    };
+    auto single = make(2), run = make(2), one = make(1);
+    const int steps = 3000;
+    for (int k = 0; k < steps; ++k) single->step(1);
+    run->step(steps);
+    one->step(steps);
+    EXPECT_GT(run->rebuild_count(), 20u);
+    for (const Simulation *s : {run.get(), one.get()}) {
+        EXPECT_EQ(s->rebuild_count(), single->rebuild_count());
+        EXPECT_EQ(s->step_count(), single->step_count());
+        EXPECT_EQ(s->time(), single->time());
+        EXPECT_EQ(s->particles().x, single->particles().x);
+        EXPECT_EQ(s->particles().vy, single->particles().vy);
+        EXPECT_EQ(s->particles().fx, single->particles().fx);
+        EXPECT_EQ(s->segments().ax, single->segments().ax);
+        EXPECT_EQ(s->segments().by, single->segments().by);
+    }
+}
+
 // Discs that leave the domain box are removed and counted, never left as NaN.
 TEST(Neighbours, DiscsLeavingTheDomainAreRemovedAndCounted) {
     SimulationOptions o = options(0);
