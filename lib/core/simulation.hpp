@@ -126,11 +126,14 @@ private:
 
     SimulationOptions opt_;
     int threads_ = 1;
-    // Threads for a loop over `items` independent pieces of work: below kMinItemsPerThread each,
-    // a fork/join costs more than it saves, and on a shared machine (ctest -j, a host model's own
-    // threads) idle team members wait on descheduled peers. Results do not depend on the team size
-    // (every loop writes each item once, forces are gathered per disc).
-    static constexpr std::int64_t kMinItemsPerThread = PairList::small_block_rows;
+    // Threads for a loop over `items` independent pieces of work: a team of two from 1,024 discs
+    // (when a pile has two blocks of rows), more at 512 items a thread; below that a fork/join
+    // costs more than it saves, and on a shared machine (ctest -j, a host model's own threads)
+    // idle team members wait on descheduled peers. (With a team only from 2,048 discs, Exp 1's
+    // stretch at 1,050-2,060 discs ran on one thread; on two it is 1.14-1.70x faster.)
+    // Results do not depend on the team size (every loop writes each item once, forces are
+    // gathered per disc).
+    static constexpr std::int64_t kMinItemsPerThread = PairList::small_block_rows / 2;
     int team(std::int64_t items) const {
         const std::int64_t t = items / kMinItemsPerThread;
         return t <= 1 ? 1 : static_cast<int>(std::min<std::int64_t>(threads_, t));
