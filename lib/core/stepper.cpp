@@ -535,6 +535,13 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 
     static void forces(Simulation &s) { pass<false>(s, 0.0, 0.0, 0.0); }
 
+    // The start of a step before its pass: the bodies move, time and step count advance.
+    static void begin_step(Simulation &s, double dt) {
+        if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
+        s.time_ += dt;
+        ++s.steps_;
+    }
+
     // Step k: the bodies move, the lists are rebuilt if a disc or a wall may have closed the
     // skin, then the pass (the last of a run without the next step's drift). The passes between
     // two rebuilds (~340 steps in a delta) run in one parallel region: a region per pass cost a
@@ -543,37 +550,32 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // same shared figures whether a rebuild is due, so all leave the region together.
     static void run(Simulation &s, std::uint64_t nsteps, double dt) {
         const double h = 0.5 * dt;
-        Reach reach = drift(s, dt);
-        bool moved = false;  // the bodies have moved for step k already (by the region that ended)
+        const Reach reach = drift(s, dt);
+        begin_step(s, dt);
+        bool rebuild_due = reach.out || s.needs_rebuild(std::sqrt(reach.d2max), s.segment_displacement());
+        // Each thread's finding of the last pass, on its own cache line (the team never exceeds
+        // the simulator's threads).
+        struct alignas(64) Slot {
+            double d2max;
+            int out;
+        };
+        std::vector<Slot> slot(static_cast<std::size_t>(std::max(s.threads_, 1)));
         std::uint64_t k = 0;
         while (k < nsteps) {
-            if (!moved) {
-                if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
-                s.time_ += dt;
-                ++s.steps_;
-            }
-            if (reach.out || s.needs_rebuild(std::sqrt(reach.d2max), s.segment_displacement())) s.rebuild();
-            const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
-            // Each thread's finding of the last pass, on its own cache line.
-            struct alignas(64) Slot {
-                double d2max;
-                int out;
-            };
-            std::vector<Slot> slot(static_cast<std::size_t>(team));
-            double seg_disp = 0.0;            // the walls' displacement since the build, after they moved
-            std::uint64_t resume = nsteps;    // where the next region starts (nsteps: the run is done)
+            if (rebuild_due) s.rebuild();
+            double seg_disp = 0.0;          // the walls' displacement since the build, after they moved
+            std::uint64_t resume = nsteps;  // where the next region starts (nsteps: the run is done)
             if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
-#pragma omp parallel num_threads(team)
+#pragma omp parallel num_threads(s.team(static_cast<std::int64_t>(s.p_.size())))
             {
                 const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
                 const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+                const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
                 for (std::uint64_t q = k;; ++q) {
                     const bool last = q + 1 == nsteps;
                     auto between = [&] {  // the next step's bodies (thread 0)
                         if (last) return;
-                        if constexpr (E::motion) s.segments_.advance(s.bodies_, dt);
-                        s.time_ += dt;
-                        ++s.steps_;
+                        begin_step(s, dt);
                         seg_disp = s.segment_displacement();
                         if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
                     };
@@ -585,21 +587,18 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
 #pragma omp barrier
                     if (last) break;
                     Reach r;
-                    for (const Slot &e : slot) {
-                        r.d2max = e.d2max > r.d2max ? e.d2max : r.d2max;
-                        r.out |= e.out;
+                    for (std::size_t e = 0; e < nt; ++e) {
+                        r.d2max = slot[e].d2max > r.d2max ? slot[e].d2max : r.d2max;
+                        r.out |= slot[e].out;
                     }
                     if (r.out || s.needs_rebuild(std::sqrt(r.d2max), seg_disp)) {
-                        if (t == 0) {
-                            resume = q + 1;
-                            reach = r;
-                        }
+                        if (t == 0) resume = q + 1;
                         break;
                     }
                 }
             }
             k = resume;
-            moved = true;
+            rebuild_due = true;  // a region ends early only for a rebuild
         }
     }
 };
