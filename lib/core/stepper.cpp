@@ -106,10 +106,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const double inv = apart ? 1.0 / d : 0.0;
             const double nx = apart ? dx * inv : 1.0, ny = apart ? dy * inv : 0.0;
             const double delta = R - d;
-            double kn = one.kn, ks = one.ks, mu = one.mu, zeta = one.zeta;
+            double kn = one.kn, ks = one.ks, mu = one.mu, zeta = one.zeta, inv_ks = one.inv_ks;
             if constexpr (!OneMaterial) {
                 const ContactParams &cp = table[mat[i] * nmat + mat[j]];
-                kn = cp.kn; ks = cp.ks; mu = cp.mu; zeta = cp.zeta;
+                kn = cp.kn; ks = cp.ks; mu = cp.mu; zeta = cp.zeta; inv_ks = cp.inv_ks;
             }
             double fn = touch ? normal_spring::force(kn, delta) : 0.0;
             const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
@@ -131,7 +131,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             }
             // The Coulomb-capped tangential spring (physics/tangential_spring.hpp).
             double ft, slip_work = 0.0;
-            xs[k] = tangential_spring::update<E::energy>(xs[k], vt * dt_incr, ks, mu * (fn > 0.0 ? fn : 0.0), touch,
+            xs[k] = tangential_spring::update<E::energy>(xs[k], vt * dt_incr, ks, inv_ks, mu * (fn > 0.0 ? fn : 0.0), touch,
                                                          ft, slip_work);
             if constexpr (E::energy) diss += slip_work;
             const std::size_t m = k - k0;  // the pair's place in the scratch
@@ -196,10 +196,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const bool touch = touched > 0.0;
             // A disc's own material against a wall: the table's diagonal, whose damping ratio (the
             // mean of two equal ratios) is the material's exactly.
-            double kn = one.kn, ks = one.ks, zeta = one.zeta;
+            double kn = one.kn, ks = one.ks, zeta = one.zeta, inv_ks = one.inv_ks;
             if constexpr (!OneMaterial) {
                 const ContactParams &cp = table[static_cast<std::ptrdiff_t>(mat[i]) * nmat + mat[i]];
-                kn = cp.kn; ks = cp.ks; zeta = cp.zeta;
+                kn = cp.kn; ks = cp.ks; zeta = cp.zeta; inv_ks = cp.inv_ks;
             }
             const std::int32_t b = sbody[sgi];
             double wvx = 0.0, wvy = 0.0;
@@ -224,7 +224,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // The Coulomb-capped tangential spring (physics/tangential_spring.hpp); the wall's
             // friction is its body's.
             double ft, slip_work = 0.0;
-            wxs[w] = tangential_spring::update<E::energy>(wxs[w], vt * dt_incr, ks, bfric[b] * (fn > 0.0 ? fn : 0.0),
+            wxs[w] = tangential_spring::update<E::energy>(wxs[w], vt * dt_incr, ks, inv_ks, bfric[b] * (fn > 0.0 ? fn : 0.0),
                                                           touch, ft, slip_work);
             if constexpr (E::energy) diss += slip_work;
             wside[w] = static_cast<std::int32_t>(touch ? side : 0.0);

@@ -18,6 +18,7 @@ struct Material {
 // reduced mass, so the ratio is kept and the coefficient formed per contact.
 struct ContactParams {
     double kn, ks, mu, zeta;
+    double inv_ks;  // 1/ks (m/N), 0 when ks is 0: the tangential spring's slip multiplies instead of dividing
 };
 
 // Zero if either is zero (a frictionless, shear-free material keeps K_s = 0, not 0/0).
@@ -25,9 +26,9 @@ inline double harmonic_mean(double a, double b) { return a + b > 0.0 ? 2.0 * a *
 
 // Documented rule (sedem.h): stiffnesses harmonic mean, friction minimum, damping ratio mean.
 inline ContactParams mix(const Material &a, const Material &b) {
-    return {harmonic_mean(a.normal_stiffness, b.normal_stiffness),
-            harmonic_mean(a.shear_stiffness, b.shear_stiffness), std::min(a.friction, b.friction),
-            0.5 * (a.normal_damping_ratio + b.normal_damping_ratio)};
+    const double ks = harmonic_mean(a.shear_stiffness, b.shear_stiffness);
+    return {harmonic_mean(a.normal_stiffness, b.normal_stiffness), ks, std::min(a.friction, b.friction),
+            0.5 * (a.normal_damping_ratio + b.normal_damping_ratio), ks > 0.0 ? 1.0 / ks : 0.0};
 }
 
 // Dense n x n table, rebuilt when a material is added (rare).

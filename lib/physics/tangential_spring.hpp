@@ -12,16 +12,18 @@ namespace sedem::tangential_spring {
 // and wall loops vectorise: xs is the history before the step (m), dxs the relative tangential
 // displacement of the step (m), cap = mu max(F_n, 0) (N/m), touch whether the contact exists
 // (apart: history and force 0). Returns the new history; ft gets the force along t (N/m), and
-// slip_work, when asked for, the work dissipated by slip (J/m, >= 0; 0 when apart). A K_s of 0
-// computes 0/0 on a branch that is never taken (only slip divides, and with K_s = 0 nothing slips).
+// slip_work, when asked for, the work dissipated by slip (J/m, >= 0; 0 when apart). inv_ks is
+// 1/K_s (0 for K_s = 0, when nothing slips), precomputed per material pair: a division per contact
+// and step was the pair loop's second-dearest instruction on Zen 3.
 template <bool SlipWork>
-inline double update(double xs, double dxs, double ks, double cap, bool touch, double &ft, double &slip_work) {
+inline double update(double xs, double dxs, double ks, double inv_ks, double cap, bool touch, double &ft,
+                     double &slip_work) {
     double xsn = xs + dxs;
     double f = ks * xsn;
     const bool slip = std::fabs(f) > cap;
     const double capped = std::copysign(cap, f);
-    if constexpr (SlipWork) slip_work = touch && slip ? capped * (f - capped) / ks : 0.0;  // force times slip
-    xsn = slip ? capped / ks : xsn;
+    if constexpr (SlipWork) slip_work = touch && slip ? capped * (f - capped) * inv_ks : 0.0;  // force times slip
+    xsn = slip ? capped * inv_ks : xsn;
     f = slip ? capped : f;
     ft = touch ? f : 0.0;
     return touch ? xsn : 0.0;
