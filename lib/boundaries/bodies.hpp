@@ -32,6 +32,10 @@ struct Segments {
     // predecessor's index, or the segment's own at a free start.
     std::vector<double> has_prev, has_next;
     std::vector<std::uint32_t> pred;
+    // 1/|b - a|^2 (1 for a zero-length segment) and 1/|b - a| (0 for one), kept with the
+    // endpoints: the wall loop multiplies by them instead of dividing per disc-segment candidate
+    // and step (two divisions and a square root fewer a candidate; boundaries/wall_contact.hpp).
+    std::vector<double> inv_len2, inv_len;
     // Displacement of each endpoint since the last neighbour-list build (max of the two ends).
     std::vector<double> ax_built, ay_built, bx_built, by_built;
 
@@ -49,6 +53,15 @@ struct Segments {
         has_prev.push_back(p >= 0 ? 1.0 : 0.0); has_next.push_back(n >= 0 ? 1.0 : 0.0);
         pred.push_back(p >= 0 ? static_cast<std::uint32_t>(p) : static_cast<std::uint32_t>(pred.size()));
         ax_built.push_back(x0); ay_built.push_back(y0); bx_built.push_back(x1); by_built.push_back(y1);
+        inv_len2.push_back(0.0); inv_len.push_back(0.0);
+        place(size() - 1);
+    }
+    // Segment s's inverse lengths from its current endpoints.
+    void place(std::size_t s) {
+        const double ex = bx[s] - ax[s], ey = by[s] - ay[s], len2 = ex * ex + ey * ey;
+        const double len = std::sqrt(len2);
+        inv_len2[s] = 1.0 / (len2 > 0.0 ? len2 : 1.0);
+        inv_len[s] = len > 0.0 ? 1.0 / len : 0.0;
     }
 
     static void to_reference(const Body &bd, double x, double y, double &rx, double &ry) {
@@ -77,6 +90,7 @@ struct Segments {
             if (!bd.moving()) continue;
             from_reference(bd, ref_ax[s], ref_ay[s], ax[s], ay[s]);
             from_reference(bd, ref_bx[s], ref_by[s], bx[s], by[s]);
+            place(s);
         }
     }
 
@@ -98,6 +112,7 @@ struct Segments {
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(ax); add(ay); add(bx); add(by); add(ref_ax); add(ref_ay); add(ref_bx); add(ref_by);
         add(body); add(prev); add(next); add(has_prev); add(has_next); add(pred); add(ax_built); add(ay_built); add(bx_built); add(by_built);
+        add(inv_len2); add(inv_len);
         return b;
     }
 };

@@ -25,28 +25,30 @@ struct WallGeometry {
 // so that the force pass can evaluate a block's disc-segment candidates in one vectorised loop;
 // the diagnostics call it through wall_geometry below, so both use the one definition. (qa, qb):
 // the predecessor segment (Segments::pred: the segment itself at a free start), which counts only
-// when has_prev. Every quantity is computed and the rules
-// pick among them; a division or square root of a degenerate case divides by 1 and is discarded.
+// when has_prev; inv_len2, inv_len and q_inv_len2 are the segments' Segments::inv_len2 and
+// inv_len (kept with the endpoints, so no division by a segment's length here). Every quantity
+// is computed and the rules pick among them; a division of a degenerate case divides by 1 and is
+// discarded.
 //
 // Written for GCC 12's vectoriser, which refuses a loop that returns a struct with 1-byte
 // members, that combines the masks of integer and double comparisons, or that selects between
 // truth values (what && and || on comparisons become): the results go to scalars, has_prev and
 // has_next come in as 1.0 or 0.0 (Segments' flags), and the rules combine flags of 1.0 and 0.0 by
 // products and sums; touch is 1.0 or 0.0.
-inline void wall_contact(double ax, double ay, double bx, double by, double has_prev, double has_next, double qax,
-                         double qay, double qbx, double qby, double px, double py, double r,
-                         std::int32_t recorded_side, double &nx, double &ny, double &overlap, double &cx,
-                         double &cy, double &arm, double &side_out, double &touch) {
-    const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+inline void wall_contact(double ax, double ay, double bx, double by, double inv_len2, double inv_len, double has_prev,
+                         double has_next, double qax, double qay, double qbx, double qby, double q_inv_len2,
+                         double px, double py, double r, std::int32_t recorded_side, double &nx, double &ny,
+                         double &overlap, double &cx, double &cy, double &arm, double &side_out, double &touch) {
+    const double ex = bx - ax, ey = by - ay;
     // A zero-length segment has ex = ey = 0, so its dot product, and u, are exactly 0.
-    const double u_raw = ((px - ax) * ex + (py - ay) * ey) / (len2 > 0.0 ? len2 : 1.0);
+    const double u_raw = ((px - ax) * ex + (py - ay) * ey) * inv_len2;
     const double u = u_raw < 0.0 ? 0.0 : (u_raw > 1.0 ? 1.0 : u_raw);
     cx = ax + u * ex;
     cy = ay + u * ey;
     // Ownership of a shared vertex: the segment that ends there leaves it to the next one, which
     // leaves it to its predecessor's interior when the disc lies beside that interior.
-    const double fx = qbx - qax, fy = qby - qay, qlen2 = fx * fx + fy * fy;
-    const double uq = ((px - qax) * fx + (py - qay) * fy) / (qlen2 > 0.0 ? qlen2 : 1.0);
+    const double fx = qbx - qax, fy = qby - qay;
+    const double uq = ((px - qax) * fx + (py - qay) * fy) * q_inv_len2;
     const double past_end = u_raw >= 1.0 ? has_next : 0.0;
     const double beside_prev = (u_raw <= 0.0 ? has_prev : 0.0) * (uq > 0.0 ? 1.0 : 0.0) * (uq < 1.0 ? 1.0 : 0.0);
     const double owned = past_end + beside_prev > 0.0 ? 0.0 : 1.0;
@@ -59,12 +61,10 @@ inline void wall_contact(double ax, double ay, double bx, double by, double has_
     const double side = recorded != 0.0 ? recorded : side_now;
     // Centre crossed the line during this contact: pushed back to the recorded side.
     const double crossed = side != side_now ? interior : 0.0;
-    const double len = std::sqrt(len2);
-    const double inv_len = len > 0.0 ? 1.0 / (len > 0.0 ? len : 1.0) : 0.0;
     const double inv_dist = dist > 0.0 ? 1.0 / (dist > 0.0 ? dist : 1.0) : 0.0;
     // The segment's normal on the recorded side, for a crossed centre or one exactly on the line.
     const double along_segment = crossed + (dist > 0.0 ? 0.0 : 1.0);
-    const double snx = len > 0.0 ? -ey * inv_len * side : 0.0, sny = len > 0.0 ? ex * inv_len * side : 1.0;
+    const double snx = inv_len > 0.0 ? -ey * inv_len * side : 0.0, sny = inv_len > 0.0 ? ex * inv_len * side : 1.0;
     nx = along_segment > 0.0 ? snx : dx * inv_dist;
     ny = along_segment > 0.0 ? sny : dy * inv_dist;
     overlap = crossed > 0.0 ? r + dist : r - dist;
@@ -78,8 +78,9 @@ inline bool wall_geometry(const Segments &sg, std::uint32_t s, double px, double
                           std::int32_t recorded_side, WallGeometry &g) {
     const std::uint32_t q = sg.pred[s];
     double side, touch;
-    wall_contact(sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s], sg.has_prev[s], sg.has_next[s], sg.ax[q], sg.ay[q], sg.bx[q],
-                 sg.by[q], px, py, r, recorded_side, g.nx, g.ny, g.overlap, g.cx, g.cy, g.arm, side, touch);
+    wall_contact(sg.ax[s], sg.ay[s], sg.bx[s], sg.by[s], sg.inv_len2[s], sg.inv_len[s], sg.has_prev[s], sg.has_next[s],
+                 sg.ax[q], sg.ay[q], sg.bx[q], sg.by[q], sg.inv_len2[q], px, py, r, recorded_side, g.nx, g.ny, g.overlap,
+                 g.cx, g.cy, g.arm, side, touch);
     g.side = side > 0.0 ? std::int8_t{1} : std::int8_t{-1};
     return touch > 0.0;
 }

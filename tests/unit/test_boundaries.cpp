@@ -83,7 +83,10 @@ TEST(Boundaries, MovingFloorDragsThroughFriction) {
         if (mu > 0) {
             EXPECT_NEAR(mean_v, V, 1e-2 * V);
         } else {
-            EXPECT_NEAR(mean_v, 0.0, 1e-12);
+            // Only rounding moves it: the contact point on the 2 km floor is exact to ~eps L
+            // (4e-13 m), which tilts the normal by ~4e-13 rad, a sideways acceleration of at most
+            // ~g 4e-13 = 4e-12 m/s^2: over 15 s well under 1e-10 m/s.
+            EXPECT_NEAR(mean_v, 0.0, 1e-10);
         }
         EXPECT_NEAR(s.segments().ax[0], -1000 + V * 15.0, 1e-9 * 1000);
     }
