@@ -33,8 +33,9 @@ struct Segments {
     std::vector<double> has_prev, has_next;
     std::vector<std::uint32_t> pred;
     // 1/|b - a|^2 (1 for a zero-length segment) and 1/|b - a| (0 for one), kept with the
-    // endpoints: the wall loop multiplies by them instead of dividing per disc-segment candidate
-    // and step (two divisions and a square root fewer a candidate; boundaries/wall_contact.hpp).
+    // endpoints (place): the wall loop multiplies by them instead of dividing, per disc-segment
+    // candidate and step three divisions and a square root fewer (boundaries/wall_contact.hpp;
+    // Exp 1 on Zen 3 ~8% faster).
     std::vector<double> inv_len2, inv_len;
     // Displacement of each endpoint since the last neighbour-list build (max of the two ends).
     std::vector<double> ax_built, ay_built, bx_built, by_built;

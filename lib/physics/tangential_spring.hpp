@@ -13,8 +13,8 @@ namespace sedem::tangential_spring {
 // displacement of the step (m), cap = mu max(F_n, 0) (N/m), touch whether the contact exists
 // (apart: history and force 0). Returns the new history; ft gets the force along t (N/m), and
 // slip_work, when asked for, the work dissipated by slip (J/m, >= 0; 0 when apart). inv_ks is
-// 1/K_s (0 for K_s = 0, when nothing slips), precomputed per material pair: a division per contact
-// and step was the pair loop's second-dearest instruction on Zen 3.
+// 1/K_s (0 for K_s = 0, when nothing slips), precomputed per material pair: the reset onto the
+// cone is computed for every contact (branch-free), and as a division it cost Scene A 5% on Zen 3.
 template <bool SlipWork>
 inline double update(double xs, double dxs, double ks, double inv_ks, double cap, bool touch, double &ft,
                      double &slip_work) {
