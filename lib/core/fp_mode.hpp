@@ -14,11 +14,26 @@
 // number of threads. On targets without such a mode the guard does nothing.
 #pragma once
 
+#include <cmath>
+
 #if defined(__SSE__) || defined(_M_X64)
 #include <xmmintrin.h>
 #endif
 
 namespace sedem {
+
+// a * b + c, rounded once where the CPU has a fused multiply-add and twice where it has not, the
+// same at every call site either way. GCC fuses a * b + c wherever it chooses (-ffp-contract=fast,
+// its default), and the choice can change between two copies of one expression when unrelated
+// code around them changes: the kick and drift inside a pass and the drift that starts a run must
+// agree bitwise (a run of n steps equals n runs of one), so they say where the fused operations are.
+inline double mul_add(double a, double b, double c) {
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+    return std::fma(a, b, c);
+#else
+    return a * b + c;  // no fused operation to contract into
+#endif
+}
 
 class FlushSubnormals {
 public:

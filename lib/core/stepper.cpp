@@ -30,7 +30,10 @@
 // dt/2 and makes restitution first order in dt). The tangential spring grows by dt times the
 // half-step relative tangential velocity, which is exactly the relative displacement of the drift.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
+#include <thread>
 #include <utility>
 
 #include <omp.h>
@@ -51,6 +54,28 @@ namespace {
 // accumulators, and one 16-byte load, subtract and store per accumulator halves that work.
 // (A GCC/Clang vector extension; it compiles to SSE2 or NEON, or to scalar code elsewhere.)
 typedef double vec2 __attribute__((vector_size(16)));
+
+// How the threads of one parallel region hand a pass over without a barrier between their blocks
+// and their late rows (pass_share): each thread marks its blocks done with the pass's number, a
+// thread waits only for the marks of the threads before it (the only ones whose pairs reach its
+// late rows), and the last thread to finish its blocks runs the serial work between passes. One
+// per region, so the marks and the count start from zero with the region's team.
+struct PassSync {
+    struct alignas(64) Mark {
+        std::atomic<std::uint64_t> pass{0};
+    };
+    std::unique_ptr<Mark[]> done;
+    alignas(64) std::atomic<std::uint32_t> finished{0};  // threads past their blocks, over all passes
+    // A spinning thread's pause; on a machine with more threads than cores it yields its core to
+    // the thread it waits for.
+    static void relax(unsigned spins) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+        if (spins >= (1u << 12)) std::this_thread::yield();
+    }
+    explicit PassSync(int threads) : done(new Mark[static_cast<std::size_t>(std::max(threads, 1))]) {}
+};
 }  // namespace
 
 template <std::uint32_t Mask> struct Simulation::Stepper {
@@ -291,22 +316,22 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 f_y[i] = fy;
             }
             const double ax = fx * imi, ay = fy * imi;
-            double vxi = vx[i] + kick * ax, vyi = vy[i] + kick * ay;
+            double vxi = mul_add(kick, ax, vx[i]), vyi = mul_add(kick, ay, vy[i]);
             if constexpr (E::rotation) {
                 const double tq = acc_t[a];
                 acc_t[a] = 0.0;
-                double om = omega[i] + kick * tq * inv_inertia[i];
+                double om = mul_add(kick * tq, inv_inertia[i], omega[i]);
                 if (finish) torque[i] = tq;
                 if constexpr (Drift) {
-                    om += hd * tq * inv_inertia[i];
-                    if (finish) angle[i] += dt * om;
+                    om = mul_add(hd * tq, inv_inertia[i], om);
+                    if (finish) angle[i] = mul_add(dt, om, angle[i]);
                 }
                 if (finish) omega[i] = om;
             }
             if constexpr (Drift) {
-                vxi += hd * ax;
-                vyi += hd * ay;
-                const double xi = x[i] + dt * vxi, yi = y[i] + dt * vyi;
+                vxi = mul_add(hd, ax, vxi);
+                vyi = mul_add(hd, ay, vyi);
+                const double xi = mul_add(dt, vxi, x[i]), yi = mul_add(dt, vyi, y[i]);
                 if (finish) {
                     x[i] = xi;
                     y[i] = yi;
@@ -335,13 +360,13 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
     //
     // pass_share is one thread's part of a pass, called by every thread of a parallel region
-    // (the bodies' pose, body_arrays_, already set for it). Once every thread's blocks are done,
-    // thread 0 calls between() (the serial work before the next step: nothing after that point
-    // reads the bodies) while the threads finish their late rows; the caller's barrier ends the
-    // pass. d2max and out collect what the thread's drifts found.
+    // (the bodies' pose, body_arrays_, already set for it). The last thread to finish its blocks
+    // calls between() (the serial work before the next step: nothing after that point reads the
+    // bodies) while the others finish their late rows (sync, pass_number: PassSync); the caller's
+    // barrier ends the pass. d2max and out collect what the thread's drifts found.
     template <bool Drift, class Between>
     static void pass_share(Simulation &s, double dt_incr, double kick, double dt, double &d2max, int &out,
-                           Between &&between) {
+                           PassSync &sync, std::uint64_t pass_number, Between &&between) {
         ParticleStore &p = s.p_;
         PairList &pl = s.pairs_;
         const WallList &wl = s.walls_;
@@ -460,9 +485,19 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
             // order, then finish them as step 4 does. No barrier after them: the caller's ends
             // the pass (a second cost 0.5-1 us a pass).
-#pragma omp barrier
-            if (t == 0) between();
+            // No barrier here: the last thread past its blocks (every wall loop then done) moves the
+            // bodies, and a thread waits only for the threads whose blocks can hold a pair acting
+            // on its late rows, the ones before it (a pair's partner is never in an earlier
+            // block); their marks also say that those pairs have read its late rows' state.
+            sync.done[t].pass.store(pass_number, std::memory_order_release);
+            if (sync.finished.fetch_add(1, std::memory_order_acq_rel) % static_cast<std::uint32_t>(nt) ==
+                static_cast<std::uint32_t>(nt - 1))
+                between();
             const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
+            if (m1 > m0)
+                for (std::int64_t u = 0; u < t; ++u)
+                    for (unsigned spins = 0; sync.done[u].pass.load(std::memory_order_acquire) != pass_number; ++spins)
+                        PassSync::relax(spins);
             for (std::int64_t m = m0; m < m1; ++m)
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
                     const std::uint32_t c = late_pair[e];
@@ -485,12 +520,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);  // the bodies' pose of this pass
         double d2max = 0.0;
         int out = 0;
-#pragma omp parallel num_threads(s.team(static_cast<std::int64_t>(s.p_.size()))) reduction(max : d2max) reduction(| : out)
+        const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
+        PassSync sync(team);
+#pragma omp parallel num_threads(team) reduction(max : d2max) reduction(| : out)
         {
             const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
             double d2 = 0.0;
             int o = 0;
-            pass_share<Drift>(s, dt_incr, kick, dt, d2, o, [] {});
+            pass_share<Drift>(s, dt_incr, kick, dt, d2, o, sync, 1, [] {});
             d2max = d2 > d2max ? d2 : d2max;
             out |= o;
         }
@@ -517,14 +554,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 // n steps equals n runs of one step, bitwise (a host that steps one at a time gets the
                 // same result as one that asks for many).
                 const double im = p.inv_mass[i];
-                const double vx = p.vx[i] + h * (p.fx[i] * im);
-                const double vy = p.vy[i] + h * (p.fy[i] * im);
-                const double x = p.x[i] + dt * vx;
-                const double y = p.y[i] + dt * vy;
+                const double vx = mul_add(h, p.fx[i] * im, p.vx[i]);
+                const double vy = mul_add(h, p.fy[i] * im, p.vy[i]);
+                const double x = mul_add(dt, vx, p.x[i]);
+                const double y = mul_add(dt, vy, p.y[i]);
                 p.vx[i] = vx; p.vy[i] = vy; p.x[i] = x; p.y[i] = y;
                 if constexpr (E::rotation) {
-                    p.omega[i] += h * p.torque[i] * p.inv_inertia[i];  // (h tau) / I, as in a pass
-                    p.angle[i] += dt * p.omega[i];
+                    p.omega[i] = mul_add(h * p.torque[i], p.inv_inertia[i], p.omega[i]);  // (h tau) / I, as in a pass
+                    p.angle[i] = mul_add(dt, p.omega[i], p.angle[i]);
                 }
                 const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
                 const double d2 = ddx * ddx + ddy * ddy;
@@ -548,7 +585,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // skin, then the pass (the last of a run without the next step's drift). The passes between
     // two rebuilds (~340 steps in a delta) run in one parallel region: a region per pass cost a
     // fork per step besides its barriers. The serial work between passes (the bodies) is done by
-    // thread 0 inside the pass (between, in pass_share) and each thread then decides from the
+    // one thread inside the pass (between, in pass_share) and each thread then decides from the
     // same shared figures whether a rebuild is due, so all leave the region together.
     static void run(Simulation &s, std::uint64_t nsteps, double dt) {
         const double h = 0.5 * dt;
@@ -561,21 +598,26 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             double d2max;
             int out;
         };
-        std::vector<Slot> slot(static_cast<std::size_t>(std::max(s.threads_, 1)));
+        // Two sets, for even and odd steps: with no barrier inside a pass a thread can finish the
+        // next pass and write its finding while a slower one still reads this pass's.
+        const std::size_t slots = static_cast<std::size_t>(std::max(s.threads_, 1));
+        std::vector<Slot> slot(2 * slots);
         std::uint64_t k = 0;
         while (k < nsteps) {
             if (rebuild_due) s.rebuild();
             double seg_disp = 0.0;          // the walls' displacement since the build, after they moved
             std::uint64_t resume = nsteps;  // where the next region starts (nsteps: the run is done)
             if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
-#pragma omp parallel num_threads(s.team(static_cast<std::int64_t>(s.p_.size())))
+            const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
+            PassSync sync(team);
+#pragma omp parallel num_threads(team)
             {
                 const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
                 const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
                 const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
                 for (std::uint64_t q = k;; ++q) {
                     const bool last = q + 1 == nsteps;
-                    auto between = [&] {  // the next step's bodies (thread 0)
+                    auto between = [&] {  // the next step's bodies (the last thread past its blocks)
                         if (last) return;
                         begin_step(s, dt);
                         seg_disp = s.segment_displacement();
@@ -583,15 +625,16 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     };
                     double d2 = 0.0;
                     int o = 0;
-                    if (last) pass_share<false>(s, dt, h, 0.0, d2, o, between);
-                    else pass_share<true>(s, dt, h, dt, d2, o, between);
-                    slot[t] = {d2, o};
+                    if (last) pass_share<false>(s, dt, h, 0.0, d2, o, sync, q + 1, between);
+                    else pass_share<true>(s, dt, h, dt, d2, o, sync, q + 1, between);
+                    Slot *const found = slot.data() + (q & 1) * slots;
+                    found[t] = {d2, o};
 #pragma omp barrier
                     if (last) break;
                     Reach r;
                     for (std::size_t e = 0; e < nt; ++e) {
-                        r.d2max = slot[e].d2max > r.d2max ? slot[e].d2max : r.d2max;
-                        r.out |= slot[e].out;
+                        r.d2max = found[e].d2max > r.d2max ? found[e].d2max : r.d2max;
+                        r.out |= found[e].out;
                     }
                     if (r.out || s.needs_rebuild(std::sqrt(r.d2max), seg_disp)) {
                         if (t == 0) resume = q + 1;
