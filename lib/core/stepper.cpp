@@ -402,10 +402,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // A thread's blocks are a fixed run [b_lo, b_hi), and it also finishes their late rows
             // (below): a late row finished by another thread would move its cache lines to that
             // core and back every pass (in Exp 1 that made the second thread's first block 19%
-            // dearer than on one thread).
+            // dearer than on one thread). It sweeps them last first: any order gives the same sums
+            // (a block reads only its own rows and late rows of later blocks, which wait for the
+            // end), and this one reads the next thread's late rows at the start of the pass and
+            // writes its own first block, whose lines the previous thread reads, at the end,
+            // rather than both threads at the same lines at the same time (Exp 1 on 2 threads:
+            // the second thread's first block 30% dearer than its others in order, 19% so).
             const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
             const std::int64_t b_lo = nblocks * t / nt, b_hi = nblocks * (t + 1) / nt;
-            for (std::int64_t b = b_lo; b < b_hi; ++b) {
+            for (std::int64_t b = b_hi - 1; b >= b_lo; --b) {
                 const std::uint32_t r0 = block_start[b], r1 = block_start[b + 1];
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
