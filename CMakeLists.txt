@@ -54,6 +54,23 @@ check_cxx_compiler_flag(-mprefer-vector-width=512 SEDEM_HAS_PREFER_VECTOR_WIDTH)
 if(SEDEM_NATIVE AND SEDEM_HAS_PREFER_VECTOR_WIDTH)
   target_compile_options(sedem_core PRIVATE -mprefer-vector-width=512)
 endif()
+# On AMD Zen, 8-wide gathers as scalar loads: GCC 12 knows no Zen 4 and tunes it as Zen 3, whose
+# tuning emulates 2- and 4-wide gathers but leaves 8-wide ones (AVX-512 only, which Zen 3 lacks)
+# to the hardware; on Zen 4 those made Scene A 22.3 ns per particle-step against 17.1 emulated
+# (docs/performance.md). Later GCCs name the switch use_gather_8parts.
+if(SEDEM_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                  OUTPUT_VARIABLE SEDEM_NATIVE_TARGET ERROR_QUIET)
+  if(SEDEM_NATIVE_TARGET MATCHES "-mtune=[ \t]+znver")
+    check_cxx_compiler_flag(-mtune-ctrl=^use_gather_8parts SEDEM_HAS_GATHER_8PARTS_CTRL)
+    check_cxx_compiler_flag(-mtune-ctrl=^use_gather SEDEM_HAS_GATHER_CTRL)
+    if(SEDEM_HAS_GATHER_8PARTS_CTRL)
+      target_compile_options(sedem_core PRIVATE -mtune-ctrl=^use_gather_8parts)
+    elseif(SEDEM_HAS_GATHER_CTRL)
+      target_compile_options(sedem_core PRIVATE -mtune-ctrl=^use_gather)
+    endif()
+  endif()
+endif()
 target_compile_definitions(sedem_core PRIVATE SEDEM_COMPILED_EFFECTS=${SEDEM_COMPILED_EFFECTS})
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).
