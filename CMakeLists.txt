@@ -55,9 +55,10 @@ if(SEDEM_NATIVE AND SEDEM_HAS_PREFER_VECTOR_WIDTH)
   target_compile_options(sedem_core PRIVATE -mprefer-vector-width=512)
 endif()
 # On AMD Zen, 8-wide gathers as scalar loads: GCC 12 knows no Zen 4 and tunes it as Zen 3, whose
-# tuning emulates 2- and 4-wide gathers but leaves 8-wide ones (AVX-512 only, which Zen 3 lacks)
-# to the hardware; on Zen 4 those made Scene A 22.3 ns per particle-step against 17.1 emulated
-# (docs/performance.md). Later GCCs name the switch use_gather_8parts.
+# tuning emulates 2- and 4-wide gathers but leaves 8-wide ones (8 doubles with AVX-512; on Zen 3
+# only the guard's check has some, of 32-bit values) to the hardware; on Zen 4 those made Scene A
+# 22.3 ns per particle-step against 17.1 emulated (docs/performance.md). Later GCCs name the
+# switch use_gather_8parts.
 if(SEDEM_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
                   OUTPUT_VARIABLE SEDEM_NATIVE_TARGET ERROR_QUIET)
