@@ -46,6 +46,12 @@ target_link_libraries(sedem_core PUBLIC OpenMP::OpenMP_CXX)
 # No code reads errno after a math call (sqrt is then one instruction, not a call check) or the
 # floating-point exception flags (so branch-free selects over a division may vectorise).
 target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fno-math-errno -fno-trapping-math)
+# The stepping loop fuses a multiply and an add only where its code says so (mul_add,
+# core/fp_mode.hpp). GCC's default (-ffp-contract=fast) fuses wherever it chooses, separately in
+# each inlined copy of a loop, and its choices moved with unrelated changes around them: a pass
+# that ends a run and one that goes on (two copies of the pair loop and the end of step) then
+# rounded differently, and a run of n steps no longer equalled n runs of one step.
+set_source_files_properties(lib/core/stepper.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # On a CPU with AVX-512, 512-bit vectors in the force pass: Scene A 7-9% faster than GCC's default
 # 256-bit choice once the pass was bound by its vectorised pair loop (docs/performance.md). It only
 # states a preference: without AVX-512 it changes nothing.

@@ -87,6 +87,9 @@ public:
     double time() const { return time_; }
     std::uint64_t step_count() const { return steps_; }
     std::uint64_t rebuild_count() const { return rebuilds_; }  // neighbour-list rebuilds so far
+    // Blocks of the force pass that a thread took over from another's run so far (stepper.cpp,
+    // PassSync): a figure of the load balance, not of the physics.
+    std::uint64_t blocks_taken_over() const { return blocks_taken_over_; }
 
     // Diagnostics of the current state; builds the neighbour lists first if rows changed since
     // (a cache: reordering rows is not observable through any query).
@@ -151,7 +154,7 @@ private:
     std::uint64_t steps_ = 0;
     double dt_explicit_ = 0.0;
     double skin_ = 0.0;
-    std::uint64_t next_id_ = 0, lost_ = 0, rebuilds_ = 0;
+    std::uint64_t next_id_ = 0, lost_ = 0, rebuilds_ = 0, blocks_taken_over_ = 0;
     double dissipated_removed_ = 0.0;  // dissipation of discs no longer present
     bool lists_valid_ = false, forces_valid_ = false;
     // Live contact history keyed by disc ids, taken when the lists stop matching the rows.

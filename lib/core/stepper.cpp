@@ -55,17 +55,49 @@ namespace {
 // (A GCC/Clang vector extension; it compiles to SSE2 or NEON, or to scalar code elsewhere.)
 typedef double vec2 __attribute__((vector_size(16)));
 
-// How the threads of one parallel region hand a pass over without a barrier between their blocks
-// and their late rows (pass_share): each thread marks its blocks done with the pass's number, a
-// thread waits only for the marks of the threads before it (the only ones whose pairs reach its
-// late rows), and the last thread to finish its blocks runs the serial work between passes. One
-// per region, so the marks and the count start from zero with the region's team.
+// How the threads of one parallel region share a pass's blocks and hand the pass over without a
+// barrier between their blocks and their late rows (pass_share). Each thread owns a fixed run of
+// blocks, sweeps it from the top down and finishes its late rows; a thread whose run is used up
+// takes the bottom blocks of another's run that nobody has started (a core that is slower for a
+// while, from the host's other work, would otherwise leave the other idle: Scene A on this VM's 2
+// threads, 13-16% of the second thread's time waiting for the first's blocks). Whoever sweeps a
+// block marks it done with the pass's number; a thread waits for the marks of every block before
+// the end of its run before finishing its late rows (only those blocks' pairs reach them), and the
+// last thread past the blocks runs the serial work between passes. Any thread may sweep any
+// block: a block's sums do not depend on who sweeps it. One per region, so the marks and the
+// count start from zero with the region's team.
 struct PassSync {
     struct alignas(64) Mark {
-        std::atomic<std::uint64_t> pass{0};
+        std::atomic<std::uint64_t> value{0};
     };
-    std::unique_ptr<Mark[]> done;
-    alignas(64) std::atomic<std::uint32_t> finished{0};  // threads past their blocks, over all passes
+    std::unique_ptr<Mark[]> block_done;  // per block: the number of the pass that last swept it
+    // Per pass parity and thread: the blocks of its run nobody has claimed yet, lo | hi << 32.
+    // Passes alternate between two sets, so a thread can reset its run for the pass after next
+    // while the others still claim from this pass's (the caller's barrier ends every pass).
+    std::unique_ptr<Mark[]> unclaimed;
+    std::size_t threads;
+    alignas(64) std::atomic<std::uint32_t> finished{0};  // threads past the blocks, over all passes
+    std::atomic<std::uint64_t> taken{0};                 // blocks taken from another's run
+
+    // Thread t's run of blocks among nt threads: [run_lo, run_hi).
+    static std::int64_t run_lo(std::int64_t blocks, std::int64_t t, std::int64_t nt) { return blocks * t / nt; }
+    void reset(std::uint64_t pass, std::int64_t t, std::int64_t lo, std::int64_t hi) {
+        unclaimed[(pass & 1) * threads + static_cast<std::size_t>(t)].value.store(
+            static_cast<std::uint64_t>(lo) | static_cast<std::uint64_t>(hi) << 32, std::memory_order_relaxed);
+    }
+    // The next block of thread u's run for pass `pass`, from the top if its owner asks, else
+    // from the bottom; -1 when none is left.
+    std::int64_t claim(std::uint64_t pass, std::int64_t u, bool owner) {
+        std::atomic<std::uint64_t> &w = unclaimed[(pass & 1) * threads + static_cast<std::size_t>(u)].value;
+        std::uint64_t v = w.load(std::memory_order_relaxed);
+        for (;;) {
+            const std::uint64_t lo = v & 0xffffffffu, hi = v >> 32;
+            if (lo >= hi) return -1;
+            const std::uint64_t next = owner ? lo | (hi - 1) << 32 : (lo + 1) | hi << 32;
+            if (w.compare_exchange_weak(v, next, std::memory_order_acquire, std::memory_order_relaxed))
+                return static_cast<std::int64_t>(owner ? hi - 1 : lo);
+        }
+    }
     // A spinning thread's pause; on a machine with more threads than cores it yields its core to
     // the thread it waits for.
     static void relax(unsigned spins) {
@@ -74,7 +106,10 @@ struct PassSync {
 #endif
         if (spins >= (1u << 12)) std::this_thread::yield();
     }
-    explicit PassSync(int threads) : done(new Mark[static_cast<std::size_t>(std::max(threads, 1))]) {}
+    PassSync(int team, std::int64_t blocks)
+        : block_done(new Mark[static_cast<std::size_t>(std::max<std::int64_t>(blocks, 1))]),
+          unclaimed(new Mark[2 * static_cast<std::size_t>(std::max(team, 1))]),
+          threads(static_cast<std::size_t>(std::max(team, 1))) {}
 };
 }  // namespace
 
@@ -124,7 +159,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const std::uint32_t i = pi[k], j = pj[k];
             const double dx = x[j] - x[i], dy = y[j] - y[i];
             const double R = rad[i] + rad[j];
-            const double d2 = dx * dx + dy * dy;
+            // The fused multiply-adds are written out (mul_add): this file is compiled without
+            // implicit contraction (CMakeLists.txt), so every copy of the loop rounds alike.
+            const double d2 = mul_add(dx, dx, dy * dy);
             const bool touch = d2 < R * R;
             const double d = std::sqrt(d2);
             const bool apart = d > 0.0;  // coincident centres: normal along +x
@@ -140,15 +177,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
             double diss = 0.0;
             if constexpr (E::dashpot) {
-                const double pvx = dvx + h * (f_x[j] * im[j] - f_x[i] * im[i]);
-                const double pvy = dvy + h * (f_y[j] * im[j] - f_y[i] * im[i]);
-                const double vn = pvx * nx + pvy * ny;
+                const double pvx = mul_add(h, mul_add(f_x[j], im[j], -f_x[i] * im[i]), dvx);
+                const double pvy = mul_add(h, mul_add(f_y[j], im[j], -f_y[i] * im[i]), dvy);
+                const double vn = mul_add(pvx, nx, pvy * ny);
                 const double c = normal_dashpot::coefficient(zeta, kn, 1.0 / (im[i] + im[j]));
                 fn += touch ? normal_dashpot::force(c, vn) : 0.0;
                 if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
             }
             const double tx = -ny, ty = nx;
-            double vt = dvx * tx + dvy * ty;
+            double vt = mul_add(dvx, tx, dvy * ty);
             double ai = 0.0, aj = 0.0;
             if constexpr (E::rotation) {
                 rotation::lever_arms(rad[i], rad[j], delta, ai, aj);
@@ -160,8 +197,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                                                          ft, slip_work);
             if constexpr (E::energy) diss += slip_work;
             const std::size_t m = k - k0;  // the pair's place in the scratch
-            pf[2 * m] = -fn * nx + ft * tx;
-            pf[2 * m + 1] = -fn * ny + ft * ty;
+            pf[2 * m] = mul_add(ft, tx, -fn * nx);
+            pf[2 * m + 1] = mul_add(ft, ty, -fn * ny);
             if constexpr (E::rotation) { pti[m] = ai * ft; ptj[m] = aj * ft; }
             if constexpr (E::energy) pdiss[m] = diss;
         }
@@ -239,14 +276,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             double diss = 0.0;
             if constexpr (E::dashpot) {
                 // Predicted end-of-step velocity for the velocity-dependent forces (see top).
-                const double pvx = vx[i] + h * f_x[i] * im[i], pvy = vy[i] + h * f_y[i] * im[i];
-                const double vn = (pvx - wvx) * nx + (pvy - wvy) * ny;
+                const double pvx = mul_add(h * f_x[i], im[i], vx[i]), pvy = mul_add(h * f_y[i], im[i], vy[i]);
+                const double vn = mul_add(pvx - wvx, nx, (pvy - wvy) * ny);
                 const double c = normal_dashpot::coefficient(zeta, kn, mass[i]);
                 fn += touch ? normal_dashpot::force(c, vn) : 0.0;
                 if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
             }
             const double tx = -ny, ty = nx;
-            double vt = dvx * tx + dvy * ty;
+            double vt = mul_add(dvx, tx, dvy * ty);
             if constexpr (E::rotation) vt -= arm * omega[i];
             // The Coulomb-capped tangential spring (physics/tangential_spring.hpp); the wall's
             // friction is its body's.
@@ -256,8 +293,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             if constexpr (E::energy) diss += slip_work;
             wside[w] = static_cast<std::int32_t>(touch ? side : 0.0);
             const std::size_t m = w - w0;
-            pf[2 * m] = fn * nx - ft * tx;
-            pf[2 * m + 1] = fn * ny - ft * ty;
+            pf[2 * m] = mul_add(fn, nx, -ft * tx);
+            pf[2 * m + 1] = mul_add(fn, ny, -ft * ty);
             if constexpr (E::rotation) pt[m] = arm * ft;
             if constexpr (E::energy) pdiss[m] = diss;
         }
@@ -302,15 +339,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             acc[2 * a + 1] = 0.0;
             const double imi = im[i];
             if constexpr (E::viscous) {
-                const double pvx = vx[i] + h * f_x[i] * imi, pvy = vy[i] + h * f_y[i] * imi;
+                const double pvx = mul_add(h * f_x[i], imi, vx[i]), pvy = mul_add(h * f_y[i], imi, vy[i]);
                 fx += viscous_damping::force(nu, pvx);
                 fy += viscous_damping::force(nu, pvy);
                 if constexpr (E::energy) {
                     if (finish) disc_diss[i] += nu * (pvx * pvx + pvy * pvy) * dt_incr;
                 }
             }
-            fx += mass[i] * gx;
-            fy += mass[i] * gy;
+            fx = mul_add(mass[i], gx, fx);
+            fy = mul_add(mass[i], gy, fy);
             if (finish) {
                 f_x[i] = fx;
                 f_y[i] = fy;
@@ -337,7 +374,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     y[i] = yi;
                 }
                 const double ddx = xi - xb[i], ddy = yi - yb[i];
-                double d2 = ddx * ddx + ddy * ddy;
+                double d2 = mul_add(ddx, ddx, ddy * ddy);  // as in drift()
                 // NaN fails every comparison and so counts as outside.
                 const bool inside = (xi >= xmin) & (xi <= xmax) & (yi >= ymin) & (yi <= ymax);
                 d2 = inside ? d2 : -1.0;
@@ -354,14 +391,25 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         escaped = esc;
     }
 
+    // The pass's blocks (none before the first build).
+    static std::int64_t block_count(const Simulation &s) {
+        return s.pairs_.block_late.empty() ? 0 : static_cast<std::int64_t>(s.pairs_.block_start.size()) - 1;
+    }
+    // Every thread of a region, before its first pass (numbered `pass`), then a barrier: the
+    // thread's own run of blocks to claim from (PassSync; each later pass resets the next).
+    static void start_region(const Simulation &s, PassSync &sync, std::uint64_t pass) {
+        const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num(), nblocks = block_count(s);
+        sync.reset(pass, t, PassSync::run_lo(nblocks, t, nt), PassSync::run_lo(nblocks, t + 1, nt));
+    }
+
     // One force evaluation of the current positions, then for every disc
     //   v += kick F/m                         (the end of the current step)
     //   if Drift: v += dt/2 F/m, x += dt v    (the start of the next one)
     // dt_incr: time over which the tangential springs accumulate (0 re-evaluates the same state).
     //
     // pass_share is one thread's part of a pass, called by every thread of a parallel region
-    // (the bodies' pose, body_arrays_, already set for it). The last thread to finish its blocks
-    // calls between() (the serial work before the next step: nothing after that point reads the
+    // (the bodies' pose, body_arrays_, already set for it, and its runs of blocks by
+    // start_region or the pass before). The last thread past the blocks calls between() (the serial work before the next step: nothing after that point reads the
     // bodies) while the others finish their late rows (sync, pass_number: PassSync); the caller's
     // barrier ends the pass. d2max and out collect what the thread's drifts found.
     template <bool Drift, class Between>
@@ -387,8 +435,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict wstart = wl.start.data(), *__restrict wrow = wl.row.data();
 
         const std::uint32_t *__restrict block_start = pl.block_start.data();
-        // (No lists yet, as before the first build: no blocks.)
-        const std::int64_t nblocks = pl.block_late.empty() ? 0 : static_cast<std::int64_t>(pl.block_start.size()) - 1;
+        const std::int64_t nblocks = block_count(s);
         const std::size_t max_rows = pl.max_block_rows;
         {
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
@@ -399,7 +446,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // The block's late-row mask (1.0 for a late row), after the accumulators; zero between blocks.
             double *__restrict late_mask = acc + (E::rotation ? 3 : 2) * max_rows;
             vec2 *__restrict acc2 = reinterpret_cast<vec2 *>(acc);
-            // A thread's blocks are a fixed run [b_lo, b_hi), and it also finishes their late rows
+            // A thread owns a fixed run of blocks [b_lo, b_hi), and it finishes their late rows
             // (below): a late row finished by another thread would move its cache lines to that
             // core and back every pass (in Exp 1 that made the second thread's first block 19%
             // dearer than on one thread). It sweeps them last first: any order gives the same sums
@@ -407,10 +454,18 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // end), and this one reads the next thread's late rows at the start of the pass and
             // writes its own first block, whose lines the previous thread reads, at the end,
             // rather than both threads at the same lines at the same time (Exp 1 on 2 threads:
-            // the second thread's first block 30% dearer than its others in order, 19% so).
+            // the second thread's first block 30% dearer than its others in order, 19% so). Once
+            // its run is used up it takes other runs' bottom blocks (PassSync).
             const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
-            const std::int64_t b_lo = nblocks * t / nt, b_hi = nblocks * (t + 1) / nt;
-            for (std::int64_t b = b_hi - 1; b >= b_lo; --b) {
+            const std::int64_t b_lo = PassSync::run_lo(nblocks, t, nt), b_hi = PassSync::run_lo(nblocks, t + 1, nt);
+            sync.reset(pass_number + 1, t, b_lo, b_hi);  // for the next pass (see PassSync)
+            std::int64_t victim = 0;  // offset of the run taken from, 0 = its own
+            for (;;) {
+                std::int64_t b = -1;
+                for (; victim < nt && b < 0; victim += b < 0 ? 1 : 0)
+                    b = sync.claim(pass_number, (t + victim) % nt, victim == 0);
+                if (b < 0) break;
+                if (victim > 0) sync.taken.fetch_add(1, std::memory_order_relaxed);
                 const std::uint32_t r0 = block_start[b], r1 = block_start[b + 1];
                 // 1. Every pair force of the block (vectorised).
                 const std::size_t k0 = start[r0], k1 = start[r1], np = k1 - k0;
@@ -485,23 +540,24 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 }
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;
+                sync.block_done[b].value.store(pass_number, std::memory_order_release);
             }
             // Late rows of this thread's blocks, once every block is done: add the forces of pairs
             // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
             // order, then finish them as step 4 does. No barrier after them: the caller's ends
             // the pass (a second cost 0.5-1 us a pass).
-            // No barrier here: the last thread past its blocks (every wall loop then done) moves the
-            // bodies, and a thread waits only for the threads whose blocks can hold a pair acting
-            // on its late rows, the ones before it (a pair's partner is never in an earlier
-            // block); their marks also say that those pairs have read its late rows' state.
-            sync.done[t].pass.store(pass_number, std::memory_order_release);
+            // No barrier here: the last thread past the blocks (every wall loop then done) moves
+            // the bodies, and a thread waits only for the blocks that can hold a pair acting on
+            // its late rows, the ones before the end of its run (a pair's partner is never in an
+            // earlier block; its own blocks may have been taken by another thread); their marks
+            // also say that those pairs have read its late rows' state.
             if (sync.finished.fetch_add(1, std::memory_order_acq_rel) % static_cast<std::uint32_t>(nt) ==
                 static_cast<std::uint32_t>(nt - 1))
                 between();
             const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
             if (m1 > m0)
-                for (std::int64_t u = 0; u < t; ++u)
-                    for (unsigned spins = 0; sync.done[u].pass.load(std::memory_order_acquire) != pass_number; ++spins)
+                for (std::int64_t u = 0; u < b_hi; ++u)
+                    for (unsigned spins = 0; sync.block_done[u].value.load(std::memory_order_acquire) != pass_number; ++spins)
                         PassSync::relax(spins);
             for (std::int64_t m = m0; m < m1; ++m)
                 for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
@@ -526,16 +582,19 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         double d2max = 0.0;
         int out = 0;
         const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
-        PassSync sync(team);
+        PassSync sync(team, block_count(s));
 #pragma omp parallel num_threads(team) reduction(max : d2max) reduction(| : out)
         {
             const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
+            start_region(s, sync, 1);
+#pragma omp barrier
             double d2 = 0.0;
             int o = 0;
             pass_share<Drift>(s, dt_incr, kick, dt, d2, o, sync, 1, [] {});
             d2max = d2 > d2max ? d2 : d2max;
             out |= o;
         }
+        s.blocks_taken_over_ += sync.taken.load(std::memory_order_relaxed);
         return {d2max, out};
     }
 
@@ -569,7 +628,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     p.angle[i] = mul_add(dt, p.omega[i], p.angle[i]);
                 }
                 const double ddx = x - p.x_built[i], ddy = y - p.y_built[i];
-                const double d2 = ddx * ddx + ddy * ddy;
+                const double d2 = mul_add(ddx, ddx, ddy * ddy);  // as in a pass
                 d2max = d2 > d2max ? d2 : d2max;
                 out |= !(x >= xmin && x <= xmax && y >= ymin && y <= ymax);
             }
@@ -614,12 +673,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             std::uint64_t resume = nsteps;  // where the next region starts (nsteps: the run is done)
             if (s.walls_.size() > 0) s.body_arrays_.assign(s.bodies_);
             const int team = s.team(static_cast<std::int64_t>(s.p_.size()));
-            PassSync sync(team);
+            PassSync sync(team, block_count(s));
 #pragma omp parallel num_threads(team)
             {
                 const FlushSubnormals flush;  // core/fp_mode.hpp: why, and why per region
                 const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
                 const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+                start_region(s, sync, k + 1);
+#pragma omp barrier
                 for (std::uint64_t q = k;; ++q) {
                     const bool last = q + 1 == nsteps;
                     auto between = [&] {  // the next step's bodies (the last thread past its blocks)
@@ -647,6 +708,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                     }
                 }
             }
+            s.blocks_taken_over_ += sync.taken.load(std::memory_order_relaxed);
             k = resume;
             rebuild_due = true;  // a region ends early only for a rebuild
         }

@@ -191,6 +191,36 @@ TEST(Neighbours, BlocksAreCutAtEqualCost) {
     EXPECT_EQ(a->particles().vy, b2->particles().vy);
 }
 
+// A thread whose run of blocks is used up takes unclaimed blocks from another's run
+// (stepper.cpp, PassSync); a block's sums do not depend on who sweeps it. Eight threads on the
+// six blocks of 6,000 discs give two of them no run of their own, so they take blocks every pass
+// they get to first (on a machine with fewer cores too, where the others wait their turn): the
+// state after 300 steps is bitwise that of one thread, and blocks were taken over.
+TEST(Neighbours, BlocksTakenOverByOtherThreadsGiveTheSameState) {
+    auto make = [](int threads) {
+        SimulationOptions o = options(effect::viscous_damping | effect::rotation, -9.81, 1e3);
+        o.threads = threads;
+        o.domain_min[0] = -10; o.domain_max[0] = 410;
+        o.domain_min[1] = -10; o.domain_max[1] = 100;
+        auto s = std::make_unique<Simulation>(o);
+        s->add_material(material(1e7, 2e6, 0.5));
+        const int b = s->add_body(0.4);
+        add_segment(*s, b, -2, -1, 402, -1);
+        for (int k = 0; k < 6000; ++k) add_disc(*s, 2.0 * (k % 200) + 0.1 * (k / 200 % 2), 1.95 * (k / 200), 1.0);
+        return s;
+    };
+    auto one = make(1), eight = make(8);
+    one->step(300);
+    eight->step(300);
+    ASSERT_EQ(RebuildProbe::pairs(*eight).block_start.size(), 7u);  // six blocks
+    EXPECT_EQ(one->blocks_taken_over(), 0u);
+    EXPECT_GT(eight->blocks_taken_over(), 0u) << "no thread took a block over: the test does not test it";
+    EXPECT_EQ(one->particles().x, eight->particles().x);
+    EXPECT_EQ(one->particles().y, eight->particles().y);
+    EXPECT_EQ(one->particles().vx, eight->particles().vx);
+    EXPECT_EQ(one->particles().omega, eight->particles().omega);
+}
+
 // A rebuild carries every live spring's history by the old rows of the discs, or (after discs
 // were added or removed) by their ids. Both must give exactly the same lists, with discs leaving
 // the domain in that very rebuild, walls in contact and loaded frictional springs; and the run
