@@ -58,14 +58,14 @@ typedef double vec2 __attribute__((vector_size(16)));
 // How the threads of one parallel region share a pass's blocks and hand the pass over without a
 // barrier between their blocks and their late rows (pass_share). Each thread owns a fixed run of
 // blocks, sweeps it from the top down and finishes its late rows; a thread whose run is used up
-// takes the bottom blocks of another's run that nobody has started (a core that is slower for a
-// while, from the host's other work, would otherwise leave the other idle: Scene A on this VM's 2
-// threads, 13-16% of the second thread's time waiting for the first's blocks). Whoever sweeps a
-// block marks it done with the pass's number; a thread waits for the marks of every block before
-// the end of its run before finishing its late rows (only those blocks' pairs reach them), and the
-// last thread past the blocks runs the serial work between passes. Any thread may sweep any
-// block: a block's sums do not depend on who sweeps it. One per region, so the marks and the
-// count start from zero with the region's team.
+// takes the bottom blocks of another's run that nobody has started (a thread that is slower for a
+// while would otherwise leave the other idle: on a Zen 3 VM's 2 threads the second spent 13-16% of
+// Scene A waiting for the first's blocks, which hold the same work; docs/performance.md). Whoever
+// sweeps a block marks it done with the pass's number; a thread waits for the marks of every
+// block before the end of its run before finishing its late rows (only those blocks' pairs reach
+// them), and the last thread past the blocks runs the serial work between passes. Any thread may
+// sweep any block: a block's sums do not depend on who sweeps it. One per region, so the marks
+// and the count start from zero with the region's team.
 struct PassSync {
     struct alignas(64) Mark {
         std::atomic<std::uint64_t> value{0};
@@ -409,9 +409,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     //
     // pass_share is one thread's part of a pass, called by every thread of a parallel region
     // (the bodies' pose, body_arrays_, already set for it, and its runs of blocks by
-    // start_region or the pass before). The last thread past the blocks calls between() (the serial work before the next step: nothing after that point reads the
-    // bodies) while the others finish their late rows (sync, pass_number: PassSync); the caller's
-    // barrier ends the pass. d2max and out collect what the thread's drifts found.
+    // start_region or the pass before). The last thread past the blocks calls between() (the
+    // serial work before the next step: nothing after that point reads the bodies) while the
+    // others finish their late rows (sync, pass_number: PassSync); the caller's barrier ends the
+    // pass. d2max and out collect what the thread's drifts found.
     template <bool Drift, class Between>
     static void pass_share(Simulation &s, double dt_incr, double kick, double dt, double &d2max, int &out,
                            PassSync &sync, std::uint64_t pass_number, Between &&between) {
