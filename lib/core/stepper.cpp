@@ -81,9 +81,11 @@ struct PassSync {
 
     // Thread t's run of blocks among nt threads: [run_lo, run_hi).
     static std::int64_t run_lo(std::int64_t blocks, std::int64_t t, std::int64_t nt) { return blocks * t / nt; }
-    void reset(std::uint64_t pass, std::int64_t t, std::int64_t lo, std::int64_t hi) {
-        unclaimed[(pass & 1) * threads + static_cast<std::size_t>(t)].value.store(
-            static_cast<std::uint64_t>(lo) | static_cast<std::uint64_t>(hi) << 32, std::memory_order_relaxed);
+    // Thread t's whole run, unclaimed, for pass `pass`.
+    void reset(std::uint64_t pass, std::int64_t t, std::int64_t nt, std::int64_t blocks) {
+        const std::uint64_t lo = static_cast<std::uint64_t>(run_lo(blocks, t, nt));
+        const std::uint64_t hi = static_cast<std::uint64_t>(run_lo(blocks, t + 1, nt));
+        unclaimed[(pass & 1) * threads + static_cast<std::size_t>(t)].value.store(lo | hi << 32, std::memory_order_relaxed);
     }
     // The next block of thread u's run for pass `pass`, from the top if its owner asks, else
     // from the bottom; -1 when none is left.
@@ -398,8 +400,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     // Every thread of a region, before its first pass (numbered `pass`), then a barrier: the
     // thread's own run of blocks to claim from (PassSync; each later pass resets the next).
     static void start_region(const Simulation &s, PassSync &sync, std::uint64_t pass) {
-        const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num(), nblocks = block_count(s);
-        sync.reset(pass, t, PassSync::run_lo(nblocks, t, nt), PassSync::run_lo(nblocks, t + 1, nt));
+        sync.reset(pass, omp_get_thread_num(), omp_get_num_threads(), block_count(s));
     }
 
     // One force evaluation of the current positions, then for every disc
@@ -459,7 +460,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             // its run is used up it takes other runs' bottom blocks (PassSync).
             const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
             const std::int64_t b_lo = PassSync::run_lo(nblocks, t, nt), b_hi = PassSync::run_lo(nblocks, t + 1, nt);
-            sync.reset(pass_number + 1, t, b_lo, b_hi);  // for the next pass (see PassSync)
+            sync.reset(pass_number + 1, t, nt, nblocks);  // for the next pass (see PassSync)
             std::int64_t victim = 0;  // offset of the run taken from, 0 = its own
             for (;;) {
                 std::int64_t b = -1;

@@ -126,24 +126,31 @@ struct RebuildProbe {
 };
 }  // namespace sedem
 
+namespace {
+// 6,000 discs of radius 1 m, 200 to a row 2 m apart (rows row_step apart, every other one shifted
+// by stagger), on a floor 400 m long, with `posts` vertical segments 2 m apart from x = 1 m: six
+// blocks of the force pass.
+std::unique_ptr<Simulation> layer_on_floor(std::uint32_t effects, int threads, int posts, double stagger, double row_step) {
+    SimulationOptions o = options(effects, -9.81, 1e3);
+    o.threads = threads;
+    o.domain_min[0] = -10; o.domain_max[0] = 410;
+    o.domain_min[1] = -10; o.domain_max[1] = 100;
+    auto s = std::make_unique<Simulation>(o);
+    s->add_material(material(1e7, 2e6, 0.5));
+    const int b = s->add_body(0.4);
+    add_segment(*s, b, -2, -1, 402, -1);
+    for (int k = 0; k < posts; ++k) add_segment(*s, b, 1.0 + 2.0 * k, -1, 1.0 + 2.0 * k, 70);
+    for (int k = 0; k < 6000; ++k) add_disc(*s, 2.0 * (k % 200) + stagger * (k / 200 % 2), row_step * (k / 200), 1.0);
+    return s;
+}
+}  // namespace
+
 // The force pass's blocks are cut at equal estimated cost (contacts.hpp), not at equal rows: a
 // layer of 6,000 discs whose left tenth stands between vertical posts (two wall candidates a disc
 // there) gets shorter blocks on the left, every block's cost within one 8-row step of the
 // share, and the same state on 1 and 2 threads with these uneven blocks.
 TEST(Neighbours, BlocksAreCutAtEqualCost) {
-    auto make = [](int threads) {
-        SimulationOptions o = options(effect::viscous_damping, -9.81, 1e3);
-        o.threads = threads;
-        o.domain_min[0] = -10; o.domain_max[0] = 410;
-        o.domain_min[1] = -10; o.domain_max[1] = 100;
-        auto s = std::make_unique<Simulation>(o);
-        s->add_material(material(1e7, 2e6, 0.5));
-        const int b = s->add_body(0.4);
-        add_segment(*s, b, -2, -1, 402, -1);
-        for (int k = 0; k < 20; ++k) add_segment(*s, b, 1.0 + 2.0 * k, -1, 1.0 + 2.0 * k, 70);  // posts
-        for (int k = 0; k < 6000; ++k) add_disc(*s, 2.0 * (k % 200), 2.0 * (k / 200), 1.0);
-        return s;
-    };
+    auto make = [](int threads) { return layer_on_floor(effect::viscous_damping, threads, 20, 0.0, 2.0); };
     auto a = make(1);
     a->step(1);
     const PairList &pl = RebuildProbe::pairs(*a);
@@ -197,18 +204,7 @@ TEST(Neighbours, BlocksAreCutAtEqualCost) {
 // they get to first (on a machine with fewer cores too, where the others wait their turn): the
 // state after 300 steps is bitwise that of one thread, and blocks were taken over.
 TEST(Neighbours, BlocksTakenOverByOtherThreadsGiveTheSameState) {
-    auto make = [](int threads) {
-        SimulationOptions o = options(effect::viscous_damping | effect::rotation, -9.81, 1e3);
-        o.threads = threads;
-        o.domain_min[0] = -10; o.domain_max[0] = 410;
-        o.domain_min[1] = -10; o.domain_max[1] = 100;
-        auto s = std::make_unique<Simulation>(o);
-        s->add_material(material(1e7, 2e6, 0.5));
-        const int b = s->add_body(0.4);
-        add_segment(*s, b, -2, -1, 402, -1);
-        for (int k = 0; k < 6000; ++k) add_disc(*s, 2.0 * (k % 200) + 0.1 * (k / 200 % 2), 1.95 * (k / 200), 1.0);
-        return s;
-    };
+    auto make = [](int threads) { return layer_on_floor(effect::viscous_damping | effect::rotation, threads, 0, 0.1, 1.95); };
     auto one = make(1), eight = make(8);
     one->step(300);
     eight->step(300);
