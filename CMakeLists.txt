@@ -34,9 +34,26 @@ include(GNUInstallDirs)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # The C++ core: internal, linked into the shared library and into the C++ tests.
+# The stepping loop (lib/core/stepper.hpp), one unit per compiled effect combination: compiled
+# together in one unit, GCC compiled the same combination's loop differently from a build that
+# has only it (0.7% more instructions in Scene A, as if a unit-wide growth limit were reached).
+set(SEDEM_STEPPER_SOURCES lib/core/stepper_table.cpp)
+file(STRINGS lib/physics/effects.hpp _sedem_count_line REGEX "constexpr std::uint32_t count = [0-9]+")
+string(REGEX MATCH "count = ([0-9]+)" _sedem_count_match "${_sedem_count_line}")
+set(_sedem_effect_count ${CMAKE_MATCH_1})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS lib/physics/effects.hpp)
+math(EXPR _sedem_last_mask "(1 << ${_sedem_effect_count}) - 1")
+foreach(mask RANGE 0 ${_sedem_last_mask})
+  math(EXPR _outside "${mask} & ~${SEDEM_COMPILED_EFFECTS}")
+  if(_outside EQUAL 0)
+    set(SEDEM_EFFECT_MASK ${mask})
+    configure_file(lib/core/stepper_effects.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/stepper/stepper_effects_${mask}.cpp @ONLY)
+    list(APPEND SEDEM_STEPPER_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/stepper/stepper_effects_${mask}.cpp)
+  endif()
+endforeach()
 add_library(sedem_core STATIC
   lib/core/simulation.cpp
-  lib/core/stepper.cpp
+  ${SEDEM_STEPPER_SOURCES}
   lib/deposition/planner.cpp
   lib/deposition/packages.cpp)
 target_include_directories(sedem_core PUBLIC
@@ -51,7 +68,7 @@ target_compile_options(sedem_core PRIVATE -Wall -Wextra -Wno-unknown-pragmas -fn
 # each inlined copy of a loop, and its choices moved with unrelated changes around them: a pass
 # that ends a run and one that goes on (two copies of the pair loop and the end of step) then
 # rounded differently, and a run of n steps no longer equalled n runs of one step.
-set_source_files_properties(lib/core/stepper.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(${SEDEM_STEPPER_SOURCES} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # On a CPU with AVX-512, 512-bit vectors in the force pass: Scene A 7-9% faster than GCC's default
 # 256-bit choice once the pass was bound by its vectorised pair loop (docs/performance.md). It only
 # states a preference: without AVX-512 it changes nothing.

@@ -11,7 +11,7 @@
 namespace sedem {
 
 struct PairList {
-    // Rows (discs) are swept in blocks; see stepper.cpp for why a row can be finished in place
+    // Rows (discs) are swept in blocks; see stepper.hpp for why a row can be finished in place
     // and what makes a row "late". About 2,048 rows a block, or 1,024 below 16,384 discs, so that
     // a small pile still has enough blocks to share between threads (a smaller block has more
     // late rows: 1,024 costs Scene A 7%), and, when there are several, an even number of them: a

@@ -1,5 +1,5 @@
 // Simulation: set-up calls (validated before anything changes), time-step rules, neighbour-list
-// builds and diagnostics. The stepping loop itself is in stepper.cpp.
+// builds and diagnostics. The stepping loop itself is in stepper.hpp.
 #include "core/simulation.hpp"
 
 #include <algorithm>
@@ -538,7 +538,7 @@ void Simulation::rebuild() {
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
         for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) walls_.row[w] = static_cast<std::uint32_t>(i);
 
-    // 6b. Block layout of the force pass (stepper.cpp): blocks cut at equal estimated cost (after
+    // 6b. Block layout of the force pass (stepper.hpp): blocks cut at equal estimated cost (after
     //     the wall candidates, which are part of it), the late rows with their cross-block
     //     pairs, and the threads' scratch for a block's pair forces and accumulators.
     pairs_.late_rows.clear();
@@ -616,7 +616,7 @@ void Simulation::rebuild() {
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation
         // (energy); the block's wall candidates reuse the same space once the row sums have read
         // the pairs' terms (force (2), torque, dissipation); then the block's accumulators and its
-        // late-row mask (stepper.cpp, step 4). Slices
+        // late-row mask (stepper.hpp, step 4). Slices
         // are a multiple of 64 B long, so two threads share at most the cache line where one slice
         // ends (16-byte values stay aligned).
         const std::size_t per_pair = 2 + (rot ? 2 : 0) + (energy ? 1 : 0);

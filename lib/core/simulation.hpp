@@ -87,7 +87,7 @@ public:
     double time() const { return time_; }
     std::uint64_t step_count() const { return steps_; }
     std::uint64_t rebuild_count() const { return rebuilds_; }  // neighbour-list rebuilds so far
-    // Blocks of the force pass that a thread took over from another's run so far (stepper.cpp,
+    // Blocks of the force pass that a thread took over from another's run so far (stepper.hpp,
     // PassSync): a figure of the load balance, not of the physics.
     std::uint64_t blocks_taken_over() const { return blocks_taken_over_; }
 
@@ -100,8 +100,12 @@ public:
     // For stability tests only: step with a time step the limit check would refuse.
     void step_unchecked(std::uint64_t n, double dt);
 
-    // The stepping loop, one instantiation per effect combination (stepper.cpp).
+    // The stepping loop, one instantiation per effect combination (stepper.hpp).
     template <std::uint32_t Mask> struct Stepper;
+    // Its entry points for one combination: each combination is explicitly instantiated in a unit
+    // of its own (stepper_effects.cpp.in), which stepper_table.cpp links to by address.
+    template <std::uint32_t Mask> static void step_with(Simulation &s, std::uint64_t nsteps, double dt);
+    template <std::uint32_t Mask> static void forces_with(Simulation &s);
     // Effects whose loops this build has (CMake SEDEM_COMPILED_EFFECTS; all by default).
     static std::uint32_t compiled_effects();
 

@@ -1,5 +1,5 @@
 // The set of effects a simulator runs, as compile-time flags. The stepper is a template over this
-// mask; every combination below is instantiated once (stepper.cpp) and one is chosen at creation,
+// mask; every combination below is instantiated once (stepper.hpp) and one is chosen at creation,
 // so the hot loop holds no branch for an effect that is off.
 //
 // Adding an effect: one kernel file in lib/physics, one flag here (its bit = its sedem_effect bit

@@ -1,4 +1,4 @@
-// The block layout of the force pass (lib/core/stepper.cpp): pair forces computed per block, the
+// The block layout of the force pass (lib/core/stepper.hpp): pair forces computed per block, the
 // reactions scattered within a block, and the "late" rows that pairs from an earlier block act on,
 // finished after every block. Checked against a brute-force sum over all pairs on a scene of three
 // blocks, on 1 and 2 threads.

@@ -199,7 +199,7 @@ TEST(Neighbours, BlocksAreCutAtEqualCost) {
 }
 
 // A thread whose run of blocks is used up takes unclaimed blocks from another's run
-// (stepper.cpp, PassSync); a block's sums do not depend on who sweeps it. Eight threads on the
+// (stepper.hpp, PassSync); a block's sums do not depend on who sweeps it. Eight threads on the
 // six blocks of 6,000 discs give two of them no run of their own, so they take blocks every pass
 // they get to first (on a machine with fewer cores too, where the others wait their turn): the
 // state after 300 steps is bitwise that of one thread, and blocks were taken over.
@@ -274,7 +274,7 @@ TEST(Neighbours, RebuildByRowsEqualsRebuildByIds) {
 }
 
 // A run of n steps equals n runs of one step, bitwise: a run starts with a drift of its own
-// (stepper.cpp), which must do the arithmetic of the drift inside a pass, and the neighbour lists
+// (stepper.hpp), which must do the arithmetic of the drift inside a pass, and the neighbour lists
 // must be rebuilt at the same steps. A gas of discs in a closed box rebuilding every few dozen
 // steps, stepped 8,000 times one at a time and in one call. (A host stepping one step per BMI
 // update gets the state of a host asking for many.)
@@ -311,7 +311,7 @@ TEST(Neighbours, RunOfNStepsEqualsNRunsOfOneStep) {
 
 // The same with moving walls, on two threads: the passes between two rebuilds share one parallel
 // region, whose thread 0 moves the bodies for the next step inside the pass, and every thread
-// decides from the same figures when to leave it for a rebuild (stepper.cpp). A gas of 2,200 discs
+// decides from the same figures when to leave it for a rebuild (stepper.hpp). A gas of 2,200 discs
 // (two threads' worth) in a closed box that slides and turns faster than they move (so that the
 // walls call for most rebuilds), stepped 3,000 times one at a time and in one call on two threads,
 // and in one call on one thread: the same state, bitwise, the same rebuilds and the same walls.

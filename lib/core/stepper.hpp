@@ -1,4 +1,6 @@
-// The stepping loop: velocity Verlet, compiled once per effect combination.
+// The stepping loop: velocity Verlet, compiled once per effect combination, each in a unit of its
+// own (CMake generates one from stepper_effects.cpp.in per combination; stepper_table.cpp lists
+// them), so that a combination's loop is the same machine code whatever else the build compiles.
 //
 // One pass over the discs per step, in fixed blocks of rows (about 2,048, or 1,024 below 16,384
 // discs, an even number of them cut at equal estimated cost: PairList; a thread takes whole
@@ -29,6 +31,7 @@
 // v(t+dt/2) + dt/2 F(t)/m, which keeps them second order (the bare half-step velocity lags by
 // dt/2 and makes restitution first order in dt). The tangential spring grows by dt times the
 // half-step relative tangential velocity, which is exactly the relative displacement of the drift.
+#pragma once
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -49,7 +52,7 @@
 
 namespace sedem {
 
-namespace {
+namespace stepper_detail {
 // Two doubles (x, y) moved and summed as one: the row sums scatter a pair's force to two
 // accumulators, and one 16-byte load, subtract and store per accumulator halves that work.
 // (A GCC/Clang vector extension; it compiles to SSE2 or NEON, or to scalar code elsewhere.)
@@ -113,10 +116,12 @@ struct PassSync {
           unclaimed(new Mark[2 * static_cast<std::size_t>(std::max(team, 1))]),
           threads(static_cast<std::size_t>(std::max(team, 1))) {}
 };
-}  // namespace
+}  // namespace stepper_detail
 
 template <std::uint32_t Mask> struct Simulation::Stepper {
     using E = Effects<Mask>;
+    using PassSync = stepper_detail::PassSync;
+    using vec2 = stepper_detail::vec2;
 
     // Where a block's pair terms sit in the thread's scratch, for a block of np pairs: forces
     // (x, y side by side), then [torques on i, torques on j] (rotation), then [dissipation]
@@ -717,37 +722,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     }
 };
 
-#ifndef SEDEM_COMPILED_EFFECTS
-#define SEDEM_COMPILED_EFFECTS 31
-#endif
-constexpr std::uint32_t compiled_effects = SEDEM_COMPILED_EFFECTS & effect::all;
-
-namespace {
-// A combination outside the compiled effects has no loop (nullptr; the constructor refuses it).
-template <std::uint32_t M> constexpr Simulation::StepFn step_entry() {
-    if constexpr ((M & ~compiled_effects) == 0) return &Simulation::Stepper<M>::run;
-    else return nullptr;
+// A combination's two entry points (simulation.hpp); explicitly instantiated per combination.
+template <std::uint32_t Mask> void Simulation::step_with(Simulation &s, std::uint64_t nsteps, double dt) {
+    Stepper<Mask>::run(s, nsteps, dt);
 }
-template <std::uint32_t M> constexpr Simulation::ForceFn force_entry() {
-    if constexpr ((M & ~compiled_effects) == 0) return &Simulation::Stepper<M>::forces;
-    else return nullptr;
-}
-template <std::size_t... M>
-constexpr std::array<Simulation::StepFn, sizeof...(M)> make_step_table(std::index_sequence<M...>) {
-    return {step_entry<static_cast<std::uint32_t>(M)>()...};
-}
-template <std::size_t... M>
-constexpr std::array<Simulation::ForceFn, sizeof...(M)> make_force_table(std::index_sequence<M...>) {
-    return {force_entry<static_cast<std::uint32_t>(M)>()...};
-}
-}  // namespace
-
-std::uint32_t Simulation::compiled_effects() { return sedem::compiled_effects; }
-
-// Every combination of the effects in physics/effects.hpp (that this build compiles).
-const std::array<Simulation::StepFn, 1u << effect::count> Simulation::step_table_ =
-    make_step_table(std::make_index_sequence<1u << effect::count>{});
-const std::array<Simulation::ForceFn, 1u << effect::count> Simulation::force_table_ =
-    make_force_table(std::make_index_sequence<1u << effect::count>{});
+template <std::uint32_t Mask> void Simulation::forces_with(Simulation &s) { Stepper<Mask>::forces(s); }
 
 }  // namespace sedem

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Effects that are off cost nothing (issue 6, target 4): a combination's stepping loop is the same
+# machine code in this build, which compiles every combination, and in a build that compiles only
+# the viscous-damping loop (SEDEM_COMPILED_EFFECTS=4, what bench/perf.py times against). Configures
+# that lean build with this build's compiler and flags, compiles its stepper units, and compares
+# their disassembly with this build's objects for the same combinations.
+#   check_effects_compiled_out.sh SRC WORK CXX BUILD_TYPE NATIVE "CXX_FLAGS" OBJECT...
+set -euo pipefail
+src=$1 work=$2 cxx=$3 build_type=$4 native=$5 cxx_flags=$6
+shift 6
+objects=()
+for arg in "$@"; do IFS=';' read -ra part <<<"$arg"; objects+=("${part[@]}"); done  # CMake passes a ;-list
+lean_mask=4
+rm -rf "$work" && mkdir -p "$work"
+cmake -S "$src" -B "$work/lean" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE="$build_type" \
+    -DCMAKE_CXX_FLAGS="$cxx_flags" -DSEDEM_NATIVE="$native" -DSEDEM_COMPILED_EFFECTS=$lean_mask \
+    -DSEDEM_BUILD_TESTS=OFF -DSEDEM_BUILD_PYTHON=OFF -DSEDEM_BUILD_FORTRAN=OFF \
+    -DSEDEM_BUILD_EXAMPLES=OFF -DSEDEM_BUILD_BENCH=OFF >"$work/configure.log" 2>&1 ||
+    { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/lean" --target sedem_core -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+code() { objdump -d "$1" | tail -n +4; }  # the disassembly without the header naming the file
+compared=0
+for mask in 0 $lean_mask; do
+    full=""
+    for o in "${objects[@]}"; do [[ $(basename "$o") == stepper_effects_$mask.* ]] && full=$o; done
+    lean=$(find "$work/lean" -name "stepper_effects_$mask.*o" | head -1)
+    [ -n "$full" ] || { echo "no object for effect combination $mask in this build" >&2; exit 1; }
+    [ -n "$lean" ] || { echo "no object for effect combination $mask in the lean build" >&2; exit 1; }
+    if ! cmp -s <(code "$full") <(code "$lean"); then
+        echo "effect combination $mask compiles to different code with all effects compiled in" >&2
+        diff <(code "$full") <(code "$lean") | head -20 >&2
+        exit 1
+    fi
+    echo "effect combination $mask: $(code "$full" | grep -c '^ ') instructions, the same code in both builds"
+    compared=$((compared + 1))
+done
+[ $compared -eq 2 ] || exit 1
