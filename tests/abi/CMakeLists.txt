@@ -9,7 +9,7 @@ find_program(SEDEM_OBJDUMP objdump)
 if(SEDEM_OBJDUMP)
   add_test(NAME effects_compiled_out_same_code
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_effects_compiled_out.sh ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/effects_check ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE}
+                   ${CMAKE_CURRENT_BINARY_DIR}/effects_check "${CMAKE_GENERATOR}" ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE}
                    ${SEDEM_NATIVE} "${CMAKE_CXX_FLAGS}" $<TARGET_OBJECTS:sedem_core>)
   set_tests_properties(effects_compiled_out_same_code PROPERTIES TIMEOUT 600)
 endif()

@@ -4,15 +4,15 @@
 # the viscous-damping loop (SEDEM_COMPILED_EFFECTS=4, what bench/perf.py times against). Configures
 # that lean build with this build's compiler and flags, compiles its stepper units, and compares
 # their disassembly with this build's objects for the same combinations.
-#   check_effects_compiled_out.sh SRC WORK CXX BUILD_TYPE NATIVE "CXX_FLAGS" OBJECT...
+#   check_effects_compiled_out.sh SRC WORK GENERATOR CXX BUILD_TYPE NATIVE "CXX_FLAGS" OBJECT...
 set -euo pipefail
-src=$1 work=$2 cxx=$3 build_type=$4 native=$5 cxx_flags=$6
-shift 6
+src=$1 work=$2 generator=$3 cxx=$4 build_type=$5 native=$6 cxx_flags=$7
+shift 7
 objects=()
 for arg in "$@"; do IFS=';' read -ra part <<<"$arg"; objects+=("${part[@]}"); done  # CMake passes a ;-list
 lean_mask=4
 rm -rf "$work" && mkdir -p "$work"
-cmake -S "$src" -B "$work/lean" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE="$build_type" \
+cmake -S "$src" -B "$work/lean" -G "$generator" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE="$build_type" \
     -DCMAKE_CXX_FLAGS="$cxx_flags" -DSEDEM_NATIVE="$native" -DSEDEM_COMPILED_EFFECTS=$lean_mask \
     -DSEDEM_BUILD_TESTS=OFF -DSEDEM_BUILD_PYTHON=OFF -DSEDEM_BUILD_FORTRAN=OFF \
     -DSEDEM_BUILD_EXAMPLES=OFF -DSEDEM_BUILD_BENCH=OFF >"$work/configure.log" 2>&1 ||
