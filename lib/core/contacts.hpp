@@ -67,10 +67,6 @@ struct PairList {
     // cross-block pairs (numbers as above) late_pair[late_start[m] .. late_start[m+1]). Block b's
     // late rows are late_rows[block_late[b] .. block_late[b+1]) (block 0 has none).
     std::vector<std::uint32_t> late_rows, late_start, late_pair, block_late;
-    // Per block: the first block that holds a pair acting on one of its late rows (the block
-    // itself when it has none). Its late rows can be finished once blocks block_late_from[b] .. b
-    // are swept: no other pair reads or adds to them.
-    std::vector<std::uint32_t> block_late_from;
 
     std::size_t size() const { return i.size(); }
     std::size_t memory_bytes() const {
@@ -78,7 +74,7 @@ struct PairList {
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
         add(i); add(j); add(start); add(block_start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
         add(block_cross); add(cross_f); add(cross_tj);
-        add(late_rows); add(late_start); add(late_pair); add(block_late); add(block_late_from);
+        add(late_rows); add(late_start); add(late_pair); add(block_late);
         return b;
     }
 };

@@ -611,19 +611,6 @@ void Simulation::rebuild() {
         for (std::size_t b = 0; b <= nblocks; ++b)
             pairs_.block_late[b] = static_cast<std::uint32_t>(
                 std::lower_bound(pairs_.late_rows.begin(), pairs_.late_rows.end(), bs[b]) - pairs_.late_rows.begin());
-        // The first block with a pair acting on each block's late rows: cross pairs are numbered
-        // block by block and a late row's in ascending order, so its first is its earliest.
-        pairs_.block_late_from.assign(nblocks, 0);
-        for (std::size_t b = 0; b < nblocks; ++b) {
-            std::uint32_t from = static_cast<std::uint32_t>(b);
-            for (std::uint32_t m = pairs_.block_late[b]; m < pairs_.block_late[b + 1]; ++m) {
-                const std::uint32_t c = pairs_.late_pair[pairs_.late_start[m]];
-                const auto u = std::upper_bound(pairs_.block_cross.begin(), pairs_.block_cross.end(), c) -
-                               pairs_.block_cross.begin() - 1;  // the block whose cross pairs hold c
-                from = std::min(from, static_cast<std::uint32_t>(u));
-            }
-            pairs_.block_late_from[b] = from;
-        }
         pairs_.cross_f.assign(2 * static_cast<std::size_t>(ncross), 0.0);
         pairs_.cross_tj.assign(rot ? ncross : 0, 0.0);
         // Per thread, per pair of a block: force (2), torques on i and j (rotation), dissipation

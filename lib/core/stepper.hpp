@@ -466,42 +466,6 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
             const std::int64_t b_lo = PassSync::run_lo(nblocks, t, nt), b_hi = PassSync::run_lo(nblocks, t + 1, nt);
             sync.reset(pass_number + 1, t, nt, nblocks);  // for the next pass (see PassSync)
-            // The late rows of this thread's run, block by block in the order it sweeps them (from
-            // the top), each block's as soon as the blocks whose pairs act on them are swept
-            // (PairList::block_late_from: usually the block and the one before): finished at
-            // the end of the pass, the last thread's late rows ran after every block was done,
-            // and the other thread waited for them at the barrier (7.5% of its time in Exp 1).
-            // Their sums run in the same order whenever they run.
-            const std::uint32_t *late_from = pl.block_late_from.data();
-            std::int64_t late_next = b_hi - 1;  // the next of the run's blocks whose late rows are due
-            auto late_ready = [&](std::int64_t b) {
-                for (std::int64_t u = late_from[b]; u <= b; ++u)
-                    if (sync.block_done[u].value.load(std::memory_order_acquire) != pass_number) return false;
-                return true;
-            };
-            auto finish_late = [&](std::int64_t b) {
-                const std::uint32_t m0 = block_late[b], m1 = block_late[b + 1];
-                for (std::uint32_t m = m0; m < m1; ++m)
-                    for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
-                        const std::uint32_t c = late_pair[e];
-                        late_acc2[m] -= cross2[c];
-                        if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
-                    }
-                double d2m = d2max, escaped = 0.0;
-                finish_run<Drift, false, true>(s, 0, m1 - m0, late_rows + m0, late_acc + 2 * static_cast<std::size_t>(m0),
-                                               E::rotation ? late_acc_t + m0 : nullptr, nullptr, dt_incr, kick, dt, d2m,
-                                               escaped);
-                d2max = d2m;
-                out |= escaped < 0.0;
-            };
-            // Finishes the late rows that are due and ready; stops at the first that is not ready.
-            auto finish_ready_late = [&] {
-                for (; late_next >= b_lo; --late_next) {
-                    if (block_late[late_next + 1] == block_late[late_next]) continue;
-                    if (!late_ready(late_next)) return;
-                    finish_late(late_next);
-                }
-            };
             std::int64_t victim = 0;  // offset of the run taken from, 0 = its own
             for (;;) {
                 std::int64_t b = -1;
@@ -584,21 +548,37 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 d2max = d2m > d2max ? d2m : d2max;
                 out |= escaped < 0.0;
                 sync.block_done[b].value.store(pass_number, std::memory_order_release);
-                finish_ready_late();
             }
-            // The rest of this thread's late rows, each block's once the blocks whose pairs act on
-            // them are swept: add the forces of those pairs (kept as the force on the pair's i, so
-            // minus here), in a fixed order, then finish them as step 4 does. Those blocks' marks
-            // also say that their pairs have read the late rows' state. No barrier after them:
-            // the caller's ends the pass (a second cost 0.5-1 us a pass). No barrier before them
-            // either: the last thread past the blocks (every wall loop then done) moves the bodies.
+            // Late rows of this thread's blocks, once every block is done: add the forces of pairs
+            // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
+            // order, then finish them as step 4 does. No barrier after them: the caller's ends
+            // the pass (a second cost 0.5-1 us a pass).
+            // No barrier here: the last thread past the blocks (every wall loop then done) moves
+            // the bodies, and a thread waits only for the blocks that can hold a pair acting on
+            // its late rows, the ones before the end of its run (a pair's partner is never in an
+            // earlier block; its own blocks may have been taken by another thread); their marks
+            // also say that those pairs have read its late rows' state.
             if (sync.finished.fetch_add(1, std::memory_order_acq_rel) % static_cast<std::uint32_t>(nt) ==
                 static_cast<std::uint32_t>(nt - 1))
                 between();
-            for (; late_next >= b_lo; --late_next) {
-                if (block_late[late_next + 1] == block_late[late_next]) continue;
-                for (unsigned spins = 0; !late_ready(late_next); ++spins) PassSync::relax(spins);
-                finish_late(late_next);
+            const std::int64_t m0 = nblocks > 0 ? block_late[b_lo] : 0, m1 = nblocks > 0 ? block_late[b_hi] : 0;
+            if (m1 > m0)
+                for (std::int64_t u = 0; u < b_hi; ++u)
+                    for (unsigned spins = 0; sync.block_done[u].value.load(std::memory_order_acquire) != pass_number; ++spins)
+                        PassSync::relax(spins);
+            for (std::int64_t m = m0; m < m1; ++m)
+                for (std::uint32_t e = late_start[m]; e < late_start[m + 1]; ++e) {
+                    const std::uint32_t c = late_pair[e];
+                    late_acc2[m] -= cross2[c];
+                    if constexpr (E::rotation) late_acc_t[m] += cross_tj[c];
+                }
+            if (m1 > m0) {
+                double d2m = d2max, escaped = 0.0;
+                finish_run<Drift, false, true>(s, 0, static_cast<std::size_t>(m1 - m0), late_rows + m0, late_acc + 2 * m0,
+                                               E::rotation ? late_acc_t + m0 : nullptr, nullptr, dt_incr, kick, dt, d2m,
+                                               escaped);
+                d2max = d2m;
+                out |= escaped < 0.0;
             }
         }
     }
