@@ -549,15 +549,14 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 out |= escaped < 0.0;
                 sync.block_done[b].value.store(pass_number, std::memory_order_release);
             }
-            // Late rows of this thread's blocks, once every block is done: add the forces of pairs
-            // from earlier blocks (kept as the force on the pair's i, so minus here), in a fixed
-            // order, then finish them as step 4 does. No barrier after them: the caller's ends
-            // the pass (a second cost 0.5-1 us a pass).
-            // No barrier here: the last thread past the blocks (every wall loop then done) moves
-            // the bodies, and a thread waits only for the blocks that can hold a pair acting on
-            // its late rows, the ones before the end of its run (a pair's partner is never in an
-            // earlier block; its own blocks may have been taken by another thread); their marks
-            // also say that those pairs have read its late rows' state.
+            // Late rows of this thread's run: add the forces of pairs from earlier blocks (kept as
+            // the force on the pair's i, so minus here), in a fixed order, then finish them as
+            // step 4 does. No barrier before them: the last thread past the blocks (every wall
+            // loop then done) moves the bodies, and a thread waits only for the blocks that can
+            // hold a pair acting on its late rows, the ones before the end of its run (a pair's
+            // partner is never in an earlier block; its own blocks may have been taken by another
+            // thread); their marks also say that those pairs have read its late rows' state. No
+            // barrier after them either: the caller's ends the pass (a second cost 0.5-1 us a pass).
             if (sync.finished.fetch_add(1, std::memory_order_acq_rel) % static_cast<std::uint32_t>(nt) ==
                 static_cast<std::uint32_t>(nt - 1))
                 between();

@@ -19,7 +19,6 @@ cmake -S "$src" -B "$work/lean" -G "$generator" -DCMAKE_CXX_COMPILER="$cxx" -DCM
     { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/lean" --target sedem_core -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 code() { objdump -d "$1" | tail -n +4; }  # the disassembly without the header naming the file
-compared=0
 for mask in 0 $lean_mask; do
     full=""
     for o in "${objects[@]}"; do [[ $(basename "$o") == stepper_effects_$mask.* ]] && full=$o; done
@@ -31,7 +30,8 @@ for mask in 0 $lean_mask; do
         diff <(code "$full") <(code "$lean") | head -20 >&2
         exit 1
     fi
-    echo "effect combination $mask: $(code "$full" | grep -c '^ ') instructions, the same code in both builds"
-    compared=$((compared + 1))
+    # Two empty disassemblies (objdump failing inside the substitutions) would compare equal.
+    n=$(code "$full" | grep -c '^ ' || true)
+    [ "$n" -gt 0 ] || { echo "no instructions disassembled from $full" >&2; exit 1; }
+    echo "effect combination $mask: $n instructions, the same code in both builds"
 done
-[ $compared -eq 2 ] || exit 1
