@@ -22,6 +22,6 @@ fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -c "import numpy, matplotlib, h5py, pytest, bmipy, bmi_tester, gimli.units, landlab" 2>/dev/null || \
-  .venv/bin/pip install --quiet numpy matplotlib pytest h5py bmipy bmi-tester "gimli.units==0.3.4" landlab \
+.venv/bin/python -c "import numpy, matplotlib, h5py, pytest, yaml, bmipy, bmi_tester, gimli.units, landlab" 2>/dev/null || \
+  .venv/bin/pip install --quiet numpy matplotlib pytest h5py pyyaml bmipy bmi-tester "gimli.units==0.3.4" landlab \
                         "requireit<0.9"

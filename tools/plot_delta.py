@@ -16,7 +16,8 @@ breakpoint) of each snapshot up to its time, from the `front` block the run wrot
 (docs/analysis.md; `sedem analyse RUN.h5` adds it to older files) - the brink trajectory of the
 paper's figures. Strain: when the snapshots carry a `strain` block (the scene's strain_tracking
 effect), a panel of the incremental maximum shear strain is drawn under each snapshot panel, on one
-colour scale for all (--strain-max, default the 98th percentile over the panels); discs without a
+fixed colour scale from 0 to STRAIN_MAX (0.05; --strain-max changes it), the same for every panel
+and every figure, so panels of different runs compare; higher values saturate. Discs without a
 value (deposited within the window, too few neighbours) are drawn pale grey. --no-strain leaves it
 out.
 
@@ -61,6 +62,9 @@ PRE_EXISTING_COLOUR = "#9a9a9a"  # packet < 0 (e.g. discs present before deposit
 SEA_COLOUR = "#1f5fd6"
 
 STRAIN_CMAP = "magma_r"
+# Top of the incremental shear strain colour scale, the same for every panel and figure: avalanche
+# and slump bands over the 1.5 ka window reach 0.05 and more, the settled pack stays below 0.005.
+STRAIN_MAX = 0.05
 NO_STRAIN_COLOUR = "#e4e4e4"
 
 BrinkSpec = Union[
@@ -290,12 +294,10 @@ def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = Non
         trajectory = brink_trajectory(run_path)
         brinks = lambda snap: [(x, z) for t, x, z in trajectory if t <= snap["time_ka"] + 1e-9]  # noqa: E731
     strained = strain and any("strain" in s for s in chosen)
-    if strained and strain_max is None:
-        values = np.concatenate([np.asarray(s["strain"]["max_shear"], dtype=float)
-                                 for s in chosen if "strain" in s])
-        values = values[np.isfinite(values)]
-        strain_max = float(np.percentile(values, 98)) if values.size else 1.0
-        strain_max = strain_max if strain_max > 0 else 1.0
+    if strain_max is None:
+        strain_max = STRAIN_MAX
+    if not strain_max > 0:
+        raise ValueError(f"strain_max must be > 0, got {strain_max!r}")
     x0, x1, z0, z1 = _extent(chosen)
     if xlim:
         x0, x1 = xlim
@@ -378,7 +380,7 @@ def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = Non
     fig.tight_layout(h_pad=0.4)
     bars = []
     if strained:
-        bars.append((norm, STRAIN_CMAP, "incremental maximum shear strain", "max"))
+        bars.append((norm, STRAIN_CMAP, f"incremental maximum shear strain (fixed scale 0 to {strain_max:g})", "max"))
     if field_norm is not None:
         bars.append((field_norm, FIELD_CMAP, field_label, "both"))
     if bars:
@@ -415,7 +417,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--title")
     p.add_argument("--no-brinks", action="store_true", help="no brink markers")
     p.add_argument("--no-strain", action="store_true", help="no strain panels")
-    p.add_argument("--strain-max", type=float, help="top of the strain colour scale (default: 98th percentile)")
+    p.add_argument("--strain-max", type=float, default=STRAIN_MAX,
+                   help=f"top of the fixed strain colour scale (default {STRAIN_MAX:g})")
     p.add_argument("--colour-by", choices=("packet",) + tuple(COLOUR_FIELDS), default="packet",
                    help="disc colour: deposition packet (the paper's) or a recorded field")
     a = p.parse_args(argv)

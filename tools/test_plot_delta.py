@@ -228,3 +228,35 @@ def test_colour_by_a_recorded_field(tmp_path, monkeypatch):
     assert last[0] == plot_delta.NO_STRAIN_COLOUR
     assert np.allclose(last[-1], cmap(1.0))  # the largest value is above the 98th percentile
     assert plot_delta.main([run, str(tmp_path / "cli.png"), "--colour-by", "deposition_time"]) == 0
+
+
+def test_strain_colour_scale_is_fixed(tmp_path, monkeypatch):
+    """Strain panels of different runs share one scale: 0 to STRAIN_MAX, whatever the values."""
+    faces = []
+    real_init = plot_delta.PatchCollection.__init__
+
+    def spy_init(self, patches, *a, facecolors=None, **k):
+        faces.append(list(facecolors))
+        return real_init(self, patches, *a, facecolors=facecolors, **k)
+
+    monkeypatch.setattr(plot_delta.PatchCollection, "__init__", spy_init)
+    cmap = plot_delta.matplotlib.colormaps[plot_delta.STRAIN_CMAP]
+    for top in (0.2, 0.004):  # a run with strong strain and one with almost none
+        run = add_analysis(write_run(str(tmp_path / f"run{top}.h5")))
+        with h5py.File(run, "a") as f:
+            for name in f["snapshots"]:
+                g = f["snapshots"][name]
+                if "strain" in g:
+                    gam = np.linspace(0.0, top, len(g["x"]))
+                    gam[0], gam[1], gam[2] = np.nan, 0.0, 0.5 * plot_delta.STRAIN_MAX
+                    del g["strain/max_shear"]
+                    g["strain"].create_dataset("max_shear", data=gam)
+        faces.clear()
+        plot_delta.plot_delta(run, str(tmp_path / f"fig{top}.png"))
+        strain_faces = [fc for fc in faces if fc[0] == plot_delta.NO_STRAIN_COLOUR]
+        assert len(strain_faces) == 2
+        for fc in strain_faces:
+            assert np.allclose(fc[1], cmap(0.0))
+            assert np.allclose(fc[2], cmap(0.5))
+    with pytest.raises(ValueError, match="strain_max must be > 0"):
+        plot_delta.plot_delta(run, str(tmp_path / "x.png"), strain_max=0.0)

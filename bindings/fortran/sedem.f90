@@ -10,7 +10,7 @@
 !>  2. type(sedem_simulation), an object with type-bound procedures that convert Fortran
 !>     strings and arrays, return allocatable arrays and return an integer status
 !>     (SEDEM_OK = 0); sim%last_error() gives the message of the last failed call. Analysis
-!>     procedures on arrays (surface_profile_of, measure_front, strain_between, strain_grid,
+!>     procedures on arrays (surface_profile_of, measure_front, measure_failure_depth, strain_between, strain_grid,
 !>     classify_trajectory) are module procedures; their messages: sedem_error_message().
 !>
 !> Units are SI (per metre of thickness). Per-disc arrays are in ascending id order; 2-vectors are
@@ -65,6 +65,7 @@ module sedem
     SEDEM_TRAJECTORY_STATIONARY = 0, SEDEM_TRAJECTORY_PROGRADATION = 1, &
     SEDEM_TRAJECTORY_AGGRADATION = 2, SEDEM_TRAJECTORY_RETROGRADATION = 3, &
     SEDEM_TRAJECTORY_FALL = 4
+  integer(c_int32_t), parameter, public :: SEDEM_FAILURE_FRONT = 1, SEDEM_FAILURE_BAND = 2
 
   ! ---- interoperable structs (field order and types exactly as in sedem.h) -------------------
   !> sedem_options: creation options; initialise with sedem_options_init or sedem_default_options.
@@ -165,6 +166,76 @@ module sedem
     real(c_double) :: window_used_m
   end type
 
+  !> sedem_failure_options
+  type, bind(C), public :: sedem_failure_options
+    integer(c_size_t) :: struct_size
+    integer(c_int32_t) :: direction
+    real(c_double) :: band_strain, link_factor, min_band_extent_m, landward_margin_fraction
+  end type
+
+  !> sedem_failure: failure depth at a front; quantities not found are NaN.
+  type, bind(C), public :: sedem_failure
+    integer(c_size_t) :: struct_size
+    integer(c_int32_t) :: flags              ! OR of SEDEM_FAILURE_* (uint32_t)
+    real(c_double) :: depth_m, depth_fraction
+    real(c_double) :: deepest_x_m, deepest_z_m
+    integer(c_size_t) :: band_discs
+    real(c_double) :: band_x_min_m, band_x_max_m
+    integer(c_size_t) :: bands, localised_discs
+    real(c_double) :: min_band_extent_used_m
+  end type
+
+  !> sedem_repose_options: angle-of-repose test (sedem_calibrate_repose)
+  type, bind(C), public :: sedem_repose_options
+    integer(c_size_t) :: struct_size
+    real(c_double) :: radius_min, radius_max, radius_mean   ! m
+    integer(c_int32_t) :: rotation
+    real(c_double) :: viscous_damping, gravity, time_step_safety
+    integer(c_size_t) :: discs, discs_per_pour
+    integer(c_int64_t) :: seed                 ! uint64_t
+    integer(c_int32_t) :: threads
+  end type
+
+  !> sedem_repose_result
+  type, bind(C), public :: sedem_repose_result
+    integer(c_size_t) :: struct_size
+    real(c_double) :: angle_deg, bulk_angle_deg, fit_residual_m
+    real(c_double) :: runout_m, height_m
+    integer(c_int32_t) :: settled
+    integer(c_int64_t) :: lost                 ! uint64_t
+    real(c_double) :: max_overlap_ratio, model_time_s
+    integer(c_int64_t) :: steps                ! uint64_t
+  end type
+
+  !> sedem_biaxial_options: biaxial compression test (sedem_calibrate_biaxial)
+  type, bind(C), public :: sedem_biaxial_options
+    integer(c_size_t) :: struct_size
+    real(c_double) :: radius_min, radius_max, radius_mean   ! m
+    integer(c_int32_t) :: rotation
+    real(c_double) :: viscous_damping, time_step_safety
+    integer(c_size_t) :: discs
+    integer(c_int64_t) :: seed                 ! uint64_t
+    integer(c_int32_t) :: threads
+    real(c_double) :: compaction_friction, max_axial_strain, critical_from
+  end type
+
+  !> sedem_biaxial_test: one confining pressure
+  type, bind(C), public :: sedem_biaxial_test
+    real(c_double) :: confining_pa, porosity, peak_angle_deg, peak_axial_strain, critical_angle_deg
+    integer(c_int32_t) :: compacted
+  end type
+
+  !> sedem_biaxial_result: Mohr-Coulomb envelopes of the peaks and critical states
+  type, bind(C), public :: sedem_biaxial_result
+    integer(c_size_t) :: struct_size
+    real(c_double) :: peak_friction_angle_deg, peak_friction_angle_se_deg
+    real(c_double) :: peak_cohesion_pa, peak_cohesion_se_pa
+    real(c_double) :: bulk_friction
+    real(c_double) :: critical_friction_angle_deg, critical_friction_angle_se_deg
+    real(c_double) :: critical_cohesion_pa, critical_cohesion_se_pa
+    integer(c_int32_t) :: compacted
+  end type
+
   ! ---- the C functions ------------------------------------------------------------------------
   public :: sedem_last_error, sedem_status_name, sedem_version_string, sedem_abi_version
   public :: sedem_options_init, sedem_instability_init, sedem_get_instability, sedem_options_set_accuracy
@@ -187,6 +258,9 @@ module sedem
   public :: sedem_strain_options_init, sedem_strain_between, sedem_grid_init, sedem_strain_grid
   public :: sedem_surface_profile, sedem_surface_profile_of
   public :: sedem_front_options_init, sedem_front_init, sedem_measure_front
+  public :: sedem_failure_options_init, sedem_failure_init, sedem_measure_failure_depth
+  public :: sedem_repose_options_init, sedem_repose_result_init, sedem_calibrate_repose
+  public :: sedem_biaxial_options_init, sedem_biaxial_result_init, sedem_calibrate_biaxial
   public :: sedem_classify_trajectory
 
   interface
@@ -663,6 +737,63 @@ module sedem
       type(sedem_front), intent(inout) :: front
       integer(c_int) :: status
     end function
+    subroutine sedem_failure_options_init(options) bind(C, name="sedem_failure_options_init")
+      import :: sedem_failure_options
+      type(sedem_failure_options), intent(inout) :: options
+    end subroutine
+    subroutine sedem_failure_init(failure) bind(C, name="sedem_failure_init")
+      import :: sedem_failure
+      type(sedem_failure), intent(inout) :: failure
+    end subroutine
+    function sedem_measure_failure_depth(n_discs, disc_xz, radii, shear_strain, n_profile, profile_x, profile_z, &
+        front, options, failure) bind(C, name="sedem_measure_failure_depth") result(status)
+      import :: c_int, c_double, c_size_t, sedem_front, sedem_failure_options, sedem_failure
+      integer(c_size_t), value :: n_discs
+      real(c_double), intent(in) :: disc_xz(*), radii(*), shear_strain(*)
+      integer(c_size_t), value :: n_profile
+      real(c_double), intent(in) :: profile_x(*), profile_z(*)
+      type(sedem_front), intent(in) :: front
+      type(sedem_failure_options), intent(in) :: options
+      type(sedem_failure), intent(inout) :: failure
+      integer(c_int) :: status
+    end function
+    subroutine sedem_repose_options_init(options) bind(C, name="sedem_repose_options_init")
+      import :: sedem_repose_options
+      type(sedem_repose_options), intent(inout) :: options
+    end subroutine
+    subroutine sedem_repose_result_init(result) bind(C, name="sedem_repose_result_init")
+      import :: sedem_repose_result
+      type(sedem_repose_result), intent(inout) :: result
+    end subroutine
+    function sedem_calibrate_repose(material, options, result) bind(C, name="sedem_calibrate_repose") result(status)
+      import :: c_int, sedem_material, sedem_repose_options, sedem_repose_result
+      type(sedem_material), intent(in) :: material
+      type(sedem_repose_options), intent(in) :: options
+      type(sedem_repose_result), intent(inout) :: result
+      integer(c_int) :: status
+    end function
+    subroutine sedem_biaxial_options_init(options) bind(C, name="sedem_biaxial_options_init")
+      import :: sedem_biaxial_options
+      type(sedem_biaxial_options), intent(inout) :: options
+    end subroutine
+    subroutine sedem_biaxial_result_init(result) bind(C, name="sedem_biaxial_result_init")
+      import :: sedem_biaxial_result
+      type(sedem_biaxial_result), intent(inout) :: result
+    end subroutine
+    function sedem_calibrate_biaxial(material, options, n_pressures, confining_pa, tests, length, needed, result) &
+        bind(C, name="sedem_calibrate_biaxial") result(status)
+      import :: c_int, c_double, c_size_t, sedem_material, sedem_biaxial_options, sedem_biaxial_test, &
+                sedem_biaxial_result
+      type(sedem_material), intent(in) :: material
+      type(sedem_biaxial_options), intent(in) :: options
+      integer(c_size_t), value :: n_pressures
+      real(c_double), intent(in) :: confining_pa(*)
+      type(sedem_biaxial_test), intent(inout) :: tests(*)
+      integer(c_size_t), value :: length
+      integer(c_size_t), intent(out) :: needed
+      type(sedem_biaxial_result), intent(inout) :: result
+      integer(c_int) :: status
+    end function
     function sedem_classify_trajectory(n, brink_xz, direction, tol_m, classes_out, length, needed) &
         bind(C, name="sedem_classify_trajectory") result(status)
       import :: c_int, c_int32_t, c_double, c_size_t
@@ -687,6 +818,7 @@ module sedem
   public :: sedem_simulation
   public :: sedem_default_options, sedem_default_material, sedem_default_package
   public :: sedem_default_strain_options, sedem_default_grid, sedem_default_front_options
+  public :: sedem_default_failure_options, measure_failure_depth
   public :: sedem_version, sedem_status_string, sedem_error_message
   public :: surface_profile_of, measure_front, strain_between, strain_grid, classify_trajectory
 
@@ -849,6 +981,10 @@ contains
   function sedem_default_front_options() result(o)
     type(sedem_front_options) :: o
     call sedem_front_options_init(o)
+  end function
+  function sedem_default_failure_options() result(o)
+    type(sedem_failure_options) :: o
+    call sedem_failure_options_init(o)
   end function
 
   ! ---- sedem_simulation: lifetime ----------------------------------------------------------------
@@ -1613,6 +1749,36 @@ contains
       call sedem_front_options_init(o)
     end if
     st = sedem_measure_front(int(size(x), c_size_t), x, z, o, front)
+  end function
+
+  !> Failure depth of discs disc_xz(2, n) (m), radii(n) (m), shear_strain(n) on the profile
+  !> profile_x(k), profile_z(k) (m) whose front is front (from measure_front); options default to
+  !> sedem_default_failure_options().
+  function measure_failure_depth(disc_xz, radii, shear_strain, profile_x, profile_z, front, failure, options) &
+      result(st)
+    real(c_double), intent(in) :: disc_xz(:, :), radii(:), shear_strain(:), profile_x(:), profile_z(:)
+    type(sedem_front), intent(in) :: front
+    type(sedem_failure), intent(out) :: failure
+    type(sedem_failure_options), intent(in), optional :: options
+    integer(c_int) :: st
+    type(sedem_failure_options) :: o
+    module_message = ''
+    call sedem_failure_init(failure)
+    if (size(disc_xz, 1) /= 2 .or. size(disc_xz, 2) /= size(radii) .or. size(shear_strain) /= size(radii)) then
+      st = module_fail('measure_failure_depth: disc_xz must have shape (2, n) with n = size(radii) = size(shear_strain)')
+      return
+    end if
+    if (size(profile_z) /= size(profile_x)) then
+      st = module_fail('measure_failure_depth: profile_x and profile_z must have the same size')
+      return
+    end if
+    if (present(options)) then
+      o = options
+    else
+      call sedem_failure_options_init(o)
+    end if
+    st = sedem_measure_failure_depth(int(size(radii), c_size_t), disc_xz, radii, shear_strain, &
+                                     int(size(profile_x), c_size_t), profile_x, profile_z, front, o, failure)
   end function
 
   subroutine check_states(fn, ref_ids, ref_xy, cur_ids, cur_xy, st)

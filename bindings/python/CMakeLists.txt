@@ -46,7 +46,8 @@ set_target_properties(sedem_python PROPERTIES
   INSTALL_RPATH "$ORIGIN/${_py_to_lib}")
 
 # The pure-Python package, copied next to the module.
-set(SEDEM_PY_SOURCES __init__.py errors.py constants.py _convert.py simulation.py analysis.py bmi.py landlab.py)
+set(SEDEM_PY_SOURCES __init__.py errors.py constants.py _convert.py simulation.py analysis.py calibration.py bmi.py
+  landlab.py)
 set(_copied "")
 foreach(f IN LISTS SEDEM_PY_SOURCES)
   add_custom_command(OUTPUT ${SEDEM_PY_PACKAGE_DIR}/${f}

@@ -174,8 +174,12 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 /* ---- input arrays ---------------------------------------------------------------------------- */
 %apply (double IN_ARRAY1[ANY]) { (const double velocity[2]), (const double pivot[2]) };
 %apply (size_t DIM1, uint64_t *IN_ARRAY1) { (size_t n, const uint64_t *ids) };
+%apply (size_t DIM1, double *IN_ARRAY1) { (size_t n_pressures, const double *confining_pa) };
 %apply (double *IN_ARRAY1, size_t DIM1) { (const double *x, size_t n_x), (const double *z, size_t n_z),
-                                          (const double *radii, size_t n_radii) };
+                                          (const double *radii, size_t n_radii),
+                                          (const double *shear_strain, size_t n_strain),
+                                          (const double *profile_x, size_t n_px),
+                                          (const double *profile_z, size_t n_pz) };
 %apply (int32_t *IN_ARRAY1, size_t DIM1) { (const int32_t *materials, size_t n_materials) };
 %apply (uint64_t *IN_ARRAY1, size_t DIM1) { (const uint64_t *ref_ids, size_t n_ref_ids),
                                             (const uint64_t *cur_ids, size_t n_cur_ids) };
@@ -237,6 +241,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %ignore sedem_surface_profile;
 %ignore sedem_surface_profile_of;
 %ignore sedem_measure_front;
+%ignore sedem_measure_failure_depth;
 %ignore sedem_strain_between;
 %ignore sedem_strain_grid;
 %ignore sedem_classify_trajectory;
@@ -246,6 +251,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %rename(surface_profile) sedem_py_surface_profile;
 %rename(surface_profile_of) sedem_py_surface_profile_of;
 %rename(measure_front) sedem_py_measure_front;
+%rename(measure_failure_depth) sedem_py_measure_failure_depth;
 %rename(strain_between) sedem_py_strain_between;
 %rename(strain_grid) sedem_py_strain_grid;
 %rename(classify_trajectory) sedem_py_classify_trajectory;
@@ -269,6 +275,12 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_init_constructor(sedem_grid)
 %sedem_init_constructor(sedem_front_options)
 %sedem_init_constructor(sedem_front)
+%sedem_init_constructor(sedem_failure_options)
+%sedem_init_constructor(sedem_failure)
+%sedem_init_constructor(sedem_repose_options)
+%sedem_init_constructor(sedem_repose_result)
+%sedem_init_constructor(sedem_biaxial_options)
+%sedem_init_constructor(sedem_biaxial_result)
 
 %include "sedem/sedem.h"
 
@@ -338,6 +350,24 @@ static sedem_status sedem_py_measure_front(const double *x, size_t n_x, const do
                                            const sedem_front_options *options, sedem_front *front) {
     if (n_z != n_x) return sedem_py_value_error("measure_front", "z and x differ in length", n_z, n_x);
     return sedem_measure_front(n_x, x, z, options, front);
+}
+
+/* measure_failure_depth(disc_xz[n, 2], radii[n], shear_strain[n], profile_x[k], profile_z[k], front,
+ * options or None, failure): fills failure */
+static sedem_status sedem_py_measure_failure_depth(const double *disc_xz, size_t disc_rows, size_t disc_cols,
+                                                   const double *radii, size_t n_radii,
+                                                   const double *shear_strain, size_t n_strain,
+                                                   const double *profile_x, size_t n_px,
+                                                   const double *profile_z, size_t n_pz, const sedem_front *front,
+                                                   const sedem_failure_options *options, sedem_failure *failure) {
+    const char *fn = "measure_failure_depth";
+    if (disc_cols != 2) return sedem_py_value_error(fn, "disc_xz must have 2 columns", disc_cols, 2);
+    if (n_radii != disc_rows) return sedem_py_value_error(fn, "radii and disc_xz differ in length", n_radii, disc_rows);
+    if (n_strain != disc_rows)
+        return sedem_py_value_error(fn, "shear_strain and disc_xz differ in length", n_strain, disc_rows);
+    if (n_pz != n_px) return sedem_py_value_error(fn, "profile_z and profile_x differ in length", n_pz, n_px);
+    return sedem_measure_failure_depth(disc_rows, disc_xz, radii, shear_strain, n_px, profile_x, profile_z, front,
+                                       options, failure);
 }
 
 /* strain_between(ref_ids[n], ref_xy[n, 2], cur_ids[m], cur_xy[m, 2], options) -> [m, 6] */

@@ -685,6 +685,156 @@ SEDEM_API sedem_status sedem_classify_trajectory(size_t n, const double *brink_x
                                                  double tol_m, int32_t *classes_out, size_t length,
                                                  size_t *needed);
 
+/* Failure depth at a delta front (docs/analysis.md, "Failure depth"): how deep below the surface
+ * profile the deepest connected band of localised shear reaches.
+ *  - localised disc: shear_strain >= band_strain (e.g. SEDEM_STRAIN_MAX_SHEAR of
+ *    sedem_strain_between over the paper's 1.5 ka window); NaN is never localised;
+ *  - band: a connected set of localised discs, two connecting when their centres lie within
+ *    link_factor x (r_i + r_j); a band counts if the diagonal of its centres' bounding box is at
+ *    least min_band_extent_m (a lone rattler and its neighbours are no band);
+ *  - zone: seaward distance s = direction x from (brink - landward_margin_fraction x front height)
+ *    to the toe, taken from front (flags SEDEM_FRONT_BRINK and SEDEM_FRONT_TOE, height > 0);
+ *  - a disc's depth: the profile (finite samples, linearly interpolated) above its centre minus
+ *    its centre's z, at least 0; a band's depth: the largest depth of its discs inside the zone;
+ *  - the result: the deepest band reaching into the zone, its depth (m) and depth / front height. */
+typedef enum sedem_failure_flag {
+    SEDEM_FAILURE_FRONT = 1u << 0, /* the front had a brink, a toe and a height > 0: a zone to search */
+    SEDEM_FAILURE_BAND = 1u << 1   /* a band was found; depth_m and the band fields are set */
+} sedem_failure_flag;
+
+typedef struct sedem_failure_options {
+    size_t struct_size;              /* sizeof(sedem_failure_options); set by sedem_failure_options_init */
+    int32_t direction;               /* +1: progradation towards +x, -1: towards -x; default +1 */
+    double band_strain;              /* shear strain of a localised disc (finite, > 0); default 0.01 */
+    double link_factor;              /* >= 1; default 1.5 */
+    double min_band_extent_m;        /* m, >= 0; 0 = 10 mean disc radii; default 0 */
+    double landward_margin_fraction; /* >= 0; default 0.5 */
+} sedem_failure_options;
+
+SEDEM_API void sedem_failure_options_init(sedem_failure_options *options);
+
+typedef struct sedem_failure {
+    size_t struct_size;            /* sizeof(sedem_failure); set by sedem_failure_init */
+    uint32_t flags;                /* OR of sedem_failure_flag; quantities not found are NaN */
+    double depth_m;                /* depth of the deepest band below the profile (m) */
+    double depth_fraction;         /* depth_m / the front height */
+    double deepest_x_m, deepest_z_m; /* centre of that band's deepest disc in the zone (m) */
+    size_t band_discs;             /* discs in that band */
+    double band_x_min_m, band_x_max_m; /* x-range of that band's disc centres (m) */
+    size_t bands;                  /* bands reaching into the zone */
+    size_t localised_discs;        /* discs with shear_strain >= band_strain, anywhere */
+    double min_band_extent_used_m; /* the minimum band extent used (m) */
+} sedem_failure;
+
+SEDEM_API void sedem_failure_init(sedem_failure *failure);
+
+/* Measure the failure depth of n_discs discs: centres disc_xz[2 n_discs] (x z pairs, m, finite),
+ * radii[n_discs] (m, > 0), shear_strain[n_discs] (finite or NaN), on the profile
+ * profile_x[n_profile] (strictly ascending, m) / profile_z[n_profile] (m; NaN samples are left out)
+ * whose front is *front (e.g. from sedem_measure_front; its struct_size must be set). options may
+ * be NULL for the defaults. No front or no band is a result (flags), not an error. On error
+ * *failure is not written. */
+SEDEM_API sedem_status sedem_measure_failure_depth(size_t n_discs, const double *disc_xz, const double *radii,
+                                                   const double *shear_strain, size_t n_profile,
+                                                   const double *profile_x, const double *profile_z,
+                                                   const sedem_front *front, const sedem_failure_options *options,
+                                                   sedem_failure *failure);
+
+/* ---- Calibration (docs/calibration.md) --------------------------------------------------------
+ * The two tests Hardy (2018) calibrated his elements with, on a material the caller gives: the
+ * angle of repose of a poured half-heap, and biaxial compression at several confining pressures
+ * (peak and critical-state friction angle and the cohesion intercept of the Mohr-Coulomb fit).
+ * Each runs its own simulations and returns when done (seconds to minutes: about 100 s for the
+ * repose of 1,600 half-resolution discs and 15 s for a 1,500-disc biaxial test at three pressures on
+ * one thread). No handle: errors are in sedem_last_error(NULL). The material's friction is the
+ * interparticle mu; its normal_damping_ratio > 0 turns the normal dashpot on. */
+typedef struct sedem_repose_options {
+    size_t struct_size;        /* sizeof(sedem_repose_options); set by sedem_repose_options_init */
+    double radius_min;         /* m; default 12.5 (the half-resolution experiments) */
+    double radius_max;         /* m; default 31.25 */
+    double radius_mean;        /* m; 0 = uniform in [min, max], else truncated exponential; default 15.42 */
+    int32_t rotation;          /* 1: rotating discs, 0: not (default) */
+    double viscous_damping;    /* nu, kg/s per metre (>= 0); default 1e5 */
+    double gravity;            /* m/s^2 (> 0), downwards; default 9.81 */
+    double time_step_safety;   /* dt = factor sqrt(m_min / K_n), in (0, 1.41]; default 0.3 */
+    size_t discs;              /* >= 1; default 1600 */
+    size_t discs_per_pour;     /* >= 1; default 10 */
+    uint64_t seed;             /* default 1 */
+    int32_t threads;           /* OpenMP threads, 0 = OpenMP's default; default 1 */
+} sedem_repose_options;
+
+SEDEM_API void sedem_repose_options_init(sedem_repose_options *options);
+
+typedef struct sedem_repose_result {
+    size_t struct_size;        /* sizeof(sedem_repose_result); set by sedem_repose_result_init */
+    double angle_deg;          /* least-squares slope of the surface over 20-80 % of the runout */
+    double bulk_angle_deg;     /* atan(height / runout) */
+    double fit_residual_m;     /* RMS of the surface about that line (m) */
+    double runout_m, height_m; /* m */
+    int32_t settled;           /* 1 if the heap came to rest within the time limit */
+    uint64_t lost;             /* discs that left the domain */
+    double max_overlap_ratio;  /* largest overlap / radius at the end */
+    double model_time_s;       /* simulated time (s) */
+    uint64_t steps;
+} sedem_repose_result;
+
+SEDEM_API void sedem_repose_result_init(sedem_repose_result *result);
+
+/* Pour options->discs discs of *material against a wall on a rough floor and measure the angle of
+ * repose (docs/calibration.md, "Procedure"). On error *result is not written. A heap that did not
+ * settle is a result (settled 0), not an error. */
+SEDEM_API sedem_status sedem_calibrate_repose(const sedem_material *material, const sedem_repose_options *options,
+                                              sedem_repose_result *result);
+
+typedef struct sedem_biaxial_options {
+    size_t struct_size;          /* sizeof(sedem_biaxial_options); set by sedem_biaxial_options_init */
+    double radius_min, radius_max, radius_mean; /* m, as sedem_repose_options; defaults 12.5, 31.25, 15.42 */
+    int32_t rotation;            /* 1: rotating discs, 0: not (default) */
+    double viscous_damping;      /* kg/s per metre; default 1e5 */
+    double time_step_safety;     /* default 0.3 */
+    size_t discs;                /* >= 16; default 1000 */
+    uint64_t seed;               /* default 1 */
+    int32_t threads;             /* default 1 */
+    double compaction_friction;  /* interparticle mu while the sample compacts (>= 0); default 0.1,
+                                    which packs the default radii to the experiments' deposit porosity */
+    double max_axial_strain;     /* end of the shear, in (0, 0.5); default 0.15 */
+    double critical_from;        /* the critical state is the mean from this axial strain on, in
+                                    (0, max_axial_strain); default 0.10 */
+} sedem_biaxial_options;
+
+SEDEM_API void sedem_biaxial_options_init(sedem_biaxial_options *options);
+
+typedef struct sedem_biaxial_test {
+    double confining_pa;         /* sigma_3 (Pa) */
+    double porosity;             /* after compaction */
+    double peak_angle_deg;       /* largest mobilised friction angle (stresses over 1 % axial strain) */
+    double peak_axial_strain;
+    double critical_angle_deg;   /* mean mobilised angle over the critical-state strains */
+    int32_t compacted;           /* 1 if the compaction reached its tolerance */
+} sedem_biaxial_test;
+
+typedef struct sedem_biaxial_result {
+    size_t struct_size;          /* sizeof(sedem_biaxial_result); set by sedem_biaxial_result_init */
+    double peak_friction_angle_deg, peak_friction_angle_se_deg; /* Mohr-Coulomb fit of the peaks */
+    double peak_cohesion_pa, peak_cohesion_se_pa;
+    double bulk_friction;        /* tan(peak friction angle) */
+    double critical_friction_angle_deg, critical_friction_angle_se_deg;
+    double critical_cohesion_pa, critical_cohesion_se_pa;
+    int32_t compacted;           /* 1 if every compaction reached its tolerance */
+} sedem_biaxial_result;
+
+SEDEM_API void sedem_biaxial_result_init(sedem_biaxial_result *result);
+
+/* Biaxial compression of a sample of *material at n_pressures confining pressures confining_pa[]
+ * (Pa, finite, > 0; n_pressures >= 1; with one pressure the envelope goes through the origin and
+ * the cohesions are 0). tests may be NULL; else it receives n_pressures entries (length >= n_pressures,
+ * else SEDEM_ERR_BUFFER_TOO_SMALL with *needed). The standard errors need >= 3 pressures (else 0).
+ * On error nothing is written. */
+SEDEM_API sedem_status sedem_calibrate_biaxial(const sedem_material *material, const sedem_biaxial_options *options,
+                                               size_t n_pressures, const double *confining_pa,
+                                               sedem_biaxial_test *tests, size_t length, size_t *needed,
+                                               sedem_biaxial_result *result);
+
 #ifdef __cplusplus
 }
 #endif

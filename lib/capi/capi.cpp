@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 
+#include "analysis/failure.hpp"
 #include "analysis/front.hpp"
 #include "analysis/strain.hpp"
 #include "analysis/surface.hpp"
@@ -19,7 +20,9 @@
 #include "core/error.hpp"
 #include "core/simulation.hpp"
 #include "core/version.hpp"
+#include "delta/biaxial.hpp"
 #include "delta/delta_run.hpp"
+#include "delta/repose.hpp"
 #include "deposition/packages.hpp"
 #include "scene/scene_yaml.hpp"
 #include "sedem/sedem.h"
@@ -1001,6 +1004,81 @@ SEDEM_API sedem_status sedem_measure_front(size_t n, const double *x, const doub
     });
 }
 
+SEDEM_API void sedem_failure_options_init(sedem_failure_options *o) {
+    if (!o) return;
+    const sedem::analysis::FailureOptions d;
+    std::memset(o, 0, sizeof *o);
+    o->struct_size = sizeof *o;
+    o->direction = d.direction;
+    o->band_strain = d.band_strain;
+    o->link_factor = d.link_factor;
+    o->min_band_extent_m = d.min_band_extent_m;
+    o->landward_margin_fraction = d.landward_margin_fraction;
+}
+
+SEDEM_API void sedem_failure_init(sedem_failure *f) {
+    if (!f) return;
+    std::memset(f, 0, sizeof *f);
+    f->struct_size = sizeof *f;
+}
+
+SEDEM_API sedem_status sedem_measure_failure_depth(size_t n_discs, const double *disc_xz, const double *radii,
+                                                   const double *shear_strain, size_t n_profile,
+                                                   const double *profile_x, const double *profile_z,
+                                                   const sedem_front *front, const sedem_failure_options *options,
+                                                   sedem_failure *failure) {
+    return guard(nullptr, [&] {
+        const char *fn = "sedem_measure_failure_depth";
+        require_named(fn, "failure", failure);
+        require_struct(fn, failure->struct_size, sizeof(sedem_failure));
+        require_named(fn, "front", front);
+        require_struct(fn, front->struct_size, sizeof(sedem_front));
+        if (n_discs > 0) {
+            require_named(fn, "disc_xz", disc_xz);
+            require_named(fn, "radii", radii);
+            require_named(fn, "shear_strain", shear_strain);
+        }
+        if (n_profile > 0) {
+            require_named(fn, "profile_x", profile_x);
+            require_named(fn, "profile_z", profile_z);
+        }
+        sedem::analysis::FailureOptions o;
+        if (options) {
+            require_struct(fn, options->struct_size, sizeof(sedem_failure_options));
+            o.direction = options->direction;
+            o.band_strain = options->band_strain;
+            o.link_factor = options->link_factor;
+            o.min_band_extent_m = options->min_band_extent_m;
+            o.landward_margin_fraction = options->landward_margin_fraction;
+        }
+        sedem::analysis::FailureInput in;
+        in.n_discs = n_discs;
+        in.disc_xz = disc_xz;
+        in.radii = radii;
+        in.shear_strain = shear_strain;
+        in.n_profile = n_profile;
+        in.profile_x = profile_x;
+        in.profile_z = profile_z;
+        const bool has_front = (front->flags & SEDEM_FRONT_BRINK) && (front->flags & SEDEM_FRONT_TOE);
+        in.brink_x_m = has_front ? front->brink_x_m : NAN;
+        in.toe_x_m = has_front ? front->toe_x_m : NAN;
+        in.front_height_m = has_front ? front->front_height_m : NAN;
+        sedem::analysis::Failure r;
+        in_context(fn, [&] { r = sedem::analysis::measure_failure_depth(in, o); });
+        failure->flags = r.flags;
+        failure->depth_m = r.depth_m;
+        failure->depth_fraction = r.depth_fraction;
+        failure->deepest_x_m = r.deepest_x_m;
+        failure->deepest_z_m = r.deepest_z_m;
+        failure->band_discs = r.band_discs;
+        failure->band_x_min_m = r.band_x_min_m;
+        failure->band_x_max_m = r.band_x_max_m;
+        failure->bands = r.bands;
+        failure->localised_discs = r.localised_discs;
+        failure->min_band_extent_used_m = r.min_band_extent_used_m;
+    });
+}
+
 SEDEM_API sedem_status sedem_classify_trajectory(size_t n, const double *brink_xz, int32_t direction, double tol_m,
                                                  int32_t *classes_out, size_t length, size_t *needed) {
     return guard(nullptr, [&] {
@@ -1010,6 +1088,184 @@ SEDEM_API sedem_status sedem_classify_trajectory(size_t n, const double *brink_x
         in_context(fn, [&] { c = sedem::analysis::classify_trajectory(n, brink_xz, direction, tol_m); });
         require_buffer(fn, classes_out, length, c.size(), needed);
         std::copy(c.begin(), c.end(), classes_out);
+    });
+}
+
+}  // extern "C"
+
+// --- calibration ----------------------------------------------------------------------------------
+namespace {
+sedem::Material material_of(const char *fn, const sedem_material *m) {
+    require_named(fn, "material", m);
+    require_struct(fn, m->struct_size, sizeof(sedem_material));
+    sedem::Material out;
+    out.density = m->density;
+    out.normal_stiffness = m->normal_stiffness;
+    out.shear_stiffness = m->shear_stiffness;
+    out.friction = m->friction;
+    out.normal_damping_ratio = m->normal_damping_ratio;
+    return out;
+}
+
+sedem::deposition::RadiusSampler radii_of(const char *fn, double rmin, double rmax, double rmean) {
+    if (!(std::isfinite(rmin) && rmin > 0 && std::isfinite(rmax) && rmax >= rmin))
+        sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": radii need 0 < radius_min <= radius_max (m), got ", rmin, ", ", rmax);
+    if (rmean != 0.0 && !(rmean > rmin && rmean < 0.5 * (rmin + rmax)))
+        sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": radius_mean must be 0 (uniform) or lie in (radius_min, "
+                    "(radius_min + radius_max)/2), got ", rmean);
+    return rmean == 0.0 ? sedem::deposition::RadiusSampler::uniform(rmin, rmax)
+                        : sedem::deposition::RadiusSampler::truncated_exponential(rmin, rmax, rmean);
+}
+
+void check_common(const char *fn, int32_t rotation, double damping, double safety, int32_t threads) {
+    if (rotation != 0 && rotation != 1) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": rotation must be 0 or 1, got ", rotation);
+    if (!(std::isfinite(damping) && damping >= 0))
+        sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": viscous_damping (kg/s per metre) must be finite and >= 0, got ", damping);
+    if (!(safety > 0 && safety <= 1.41))
+        sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": time_step_safety must lie in (0, 1.41], got ", safety);
+    if (threads < 0) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": threads must be >= 0 (0 = OpenMP's default), got ", threads);
+}
+}  // namespace
+
+extern "C" {
+
+SEDEM_API void sedem_repose_options_init(sedem_repose_options *o) {
+    if (!o) return;
+    std::memset(o, 0, sizeof *o);
+    o->struct_size = sizeof *o;
+    // The half-resolution experiments' radii; the other defaults are ReposeOptions' own.
+    const sedem::delta::ReposeOptions d;
+    o->radius_min = 12.5;
+    o->radius_max = 31.25;
+    o->radius_mean = 15.42;
+    o->rotation = d.rotation ? 1 : 0;
+    o->viscous_damping = d.viscous_damping;
+    o->gravity = d.gravity;
+    o->time_step_safety = 0.3;
+    o->discs = d.discs;
+    o->discs_per_pour = d.discs_per_pour;
+    o->seed = d.seed;
+    o->threads = d.threads;
+}
+
+SEDEM_API void sedem_repose_result_init(sedem_repose_result *r) {
+    if (!r) return;
+    std::memset(r, 0, sizeof *r);
+    r->struct_size = sizeof *r;
+}
+
+SEDEM_API sedem_status sedem_calibrate_repose(const sedem_material *material, const sedem_repose_options *options,
+                                              sedem_repose_result *result) {
+    return guard(nullptr, [&] {
+        const char *fn = "sedem_calibrate_repose";
+        require_named(fn, "options", options);
+        require_struct(fn, options->struct_size, sizeof(sedem_repose_options));
+        require_named(fn, "result", result);
+        require_struct(fn, result->struct_size, sizeof(sedem_repose_result));
+        sedem::delta::ReposeOptions o;
+        o.material = material_of(fn, material);
+        o.radius = radii_of(fn, options->radius_min, options->radius_max, options->radius_mean);
+        check_common(fn, options->rotation, options->viscous_damping, options->time_step_safety, options->threads);
+        o.rotation = options->rotation == 1;
+        o.viscous_damping = options->viscous_damping;
+        o.gravity = options->gravity;
+        o.time_step_safety = options->time_step_safety;
+        o.discs = options->discs;
+        o.discs_per_pour = options->discs_per_pour;
+        o.seed = options->seed;
+        o.threads = options->threads;
+        sedem::delta::ReposeResult r;
+        in_context(fn, [&] { r = sedem::delta::measure_repose(o); });
+        result->angle_deg = r.angle_deg;
+        result->bulk_angle_deg = r.bulk_angle_deg;
+        result->fit_residual_m = r.fit_residual_m;
+        result->runout_m = r.runout_m;
+        result->height_m = r.height_m;
+        result->settled = r.settled ? 1 : 0;
+        result->lost = r.lost;
+        result->max_overlap_ratio = r.max_overlap_ratio;
+        result->model_time_s = r.model_time_s;
+        result->steps = r.steps;
+    });
+}
+
+SEDEM_API void sedem_biaxial_options_init(sedem_biaxial_options *o) {
+    if (!o) return;
+    std::memset(o, 0, sizeof *o);
+    o->struct_size = sizeof *o;
+    const sedem::delta::BiaxialOptions d;
+    o->radius_min = 12.5;
+    o->radius_max = 31.25;
+    o->radius_mean = 15.42;
+    o->rotation = d.rotation ? 1 : 0;
+    o->viscous_damping = d.viscous_damping;
+    o->time_step_safety = 0.3;
+    o->discs = d.discs;
+    o->seed = d.seed;
+    o->threads = d.threads;
+    o->compaction_friction = d.compaction_friction;
+    o->max_axial_strain = d.max_axial_strain;
+    o->critical_from = d.critical_from;
+}
+
+SEDEM_API void sedem_biaxial_result_init(sedem_biaxial_result *r) {
+    if (!r) return;
+    std::memset(r, 0, sizeof *r);
+    r->struct_size = sizeof *r;
+}
+
+SEDEM_API sedem_status sedem_calibrate_biaxial(const sedem_material *material, const sedem_biaxial_options *options,
+                                               size_t n_pressures, const double *confining_pa,
+                                               sedem_biaxial_test *tests, size_t length, size_t *needed,
+                                               sedem_biaxial_result *result) {
+    return guard(nullptr, [&] {
+        const char *fn = "sedem_calibrate_biaxial";
+        require_named(fn, "options", options);
+        require_struct(fn, options->struct_size, sizeof(sedem_biaxial_options));
+        require_named(fn, "result", result);
+        require_struct(fn, result->struct_size, sizeof(sedem_biaxial_result));
+        if (n_pressures == 0) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": n_pressures must be >= 1");
+        require_named(fn, "confining_pa", confining_pa);
+        if (tests) require_buffer(fn, tests, length, n_pressures, needed);
+        else if (needed) *needed = n_pressures;
+        sedem::delta::BiaxialOptions o;
+        o.material = material_of(fn, material);
+        o.radius = radii_of(fn, options->radius_min, options->radius_max, options->radius_mean);
+        check_common(fn, options->rotation, options->viscous_damping, options->time_step_safety, options->threads);
+        o.rotation = options->rotation == 1;
+        o.viscous_damping = options->viscous_damping;
+        o.time_step_safety = options->time_step_safety;
+        o.discs = options->discs;
+        o.seed = options->seed;
+        o.threads = options->threads;
+        o.compaction_friction = options->compaction_friction;
+        o.max_axial_strain = options->max_axial_strain;
+        o.critical_from = options->critical_from;
+        o.confining_pa.assign(confining_pa, confining_pa + n_pressures);
+        sedem::delta::BiaxialResult r;
+        in_context(fn, [&] { r = sedem::delta::measure_biaxial(o); });
+        bool all = true;
+        for (std::size_t k = 0; k < r.tests.size(); ++k) {
+            const auto &t = r.tests[k];
+            all = all && t.compacted;
+            if (!tests) continue;
+            tests[k].confining_pa = t.confining_pa;
+            tests[k].porosity = t.porosity;
+            tests[k].peak_angle_deg = t.peak_angle_deg;
+            tests[k].peak_axial_strain = t.peak_axial_strain;
+            tests[k].critical_angle_deg = t.critical_angle_deg;
+            tests[k].compacted = t.compacted ? 1 : 0;
+        }
+        result->peak_friction_angle_deg = r.peak.friction_angle_deg;
+        result->peak_friction_angle_se_deg = r.peak.friction_angle_se_deg;
+        result->peak_cohesion_pa = r.peak.cohesion_pa;
+        result->peak_cohesion_se_pa = r.peak.cohesion_se_pa;
+        result->bulk_friction = r.peak.mu;
+        result->critical_friction_angle_deg = r.critical.friction_angle_deg;
+        result->critical_friction_angle_se_deg = r.critical.friction_angle_se_deg;
+        result->critical_cohesion_pa = r.critical.cohesion_pa;
+        result->critical_cohesion_se_pa = r.critical.cohesion_se_pa;
+        result->compacted = all ? 1 : 0;
     });
 }
 

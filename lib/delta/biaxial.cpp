@@ -163,6 +163,10 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
         fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: critical_from must be in [0, max_axial_strain), got ", o.critical_from);
     if (!positive(o.record_every) || o.record_every > o.max_axial_strain - o.critical_from)
         fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: record_every must be > 0 and leave records in the critical-state window");
+    if (!(std::isfinite(o.peak_window) && o.peak_window >= 0 && o.peak_window < o.max_axial_strain))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: peak_window must be finite, >= 0 and below max_axial_strain, got ", o.peak_window);
+    if (!(std::isfinite(o.compaction_friction) && o.compaction_friction >= 0))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: compaction_friction must be finite and >= 0, got ", o.compaction_friction);
     if (!positive(o.tolerance) || !positive(o.settle_ke_ratio) || !positive(o.compaction_max_strain) || !positive(o.hold_time_units))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: tolerance, settle_ke_ratio, compaction_max_strain and hold_time_units must be > 0");
     if (!(o.servo_alpha > 0 && o.servo_alpha <= 1)) fail(SEDEM_ERR_INVALID_ARGUMENT, "biaxial: servo_alpha must be in (0, 1]");
@@ -212,10 +216,10 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
     const double m_min = o.material.density * M_PI * rmin * rmin;
     const double rate_min = o.inertial_number / (2.0 * rmean * std::sqrt(o.material.density / *std::min_element(o.confining_pa.begin(), o.confining_pa.end())));
 
-    // Stage 2 runs on one sample of frictionless discs for all pressures, each compaction going on
-    // from the previous one's end (ascending pressures make each a short step).
+    // Stage 2 runs on one sample for all pressures, each compaction going on from the previous
+    // one's end (ascending pressures make each a short step).
     Material slick = o.material;
-    slick.friction = 0.0;
+    slick.friction = o.compaction_friction;
     Simulation prep(sim_options(o, extent, false, o.material.normal_damping_ratio > 0));
     const int mat0 = prep.add_material(slick);
     add_walls(prep, box0);
@@ -338,14 +342,32 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
         // Peak and critical state.
         double csum = 0, c1 = 0, c3 = 0;
         int cn = 0;
-        for (const auto &rec : t.records) {
-            const double phi = angle_of(rec.sigma1_pa, rec.sigma3_pa);
+        // The peak is the largest angle of the stresses averaged over peak_window of axial strain
+        // centred on a record: a column of discs that jams between the platens for a few records
+        // spikes sigma_1 without being the sample's strength.
+        const std::size_t nr = t.records.size();
+        for (std::size_t k = 0; k < nr; ++k) {
+            const double ek = t.records[k].axial_strain;
+            double s1 = 0, s3m = 0;
+            int m = 0;
+            for (std::size_t j = 0; j < nr; ++j)
+                if (std::fabs(t.records[j].axial_strain - ek) <= 0.5 * o.peak_window + 1e-12) {
+                    s1 += t.records[j].sigma1_pa;
+                    s3m += t.records[j].sigma3_pa;
+                    ++m;
+                }
+            s1 /= m;
+            s3m /= m;
+            const double phi = angle_of(s1, s3m);
             if (phi > t.peak_angle_deg) {
                 t.peak_angle_deg = phi;
-                t.peak_axial_strain = rec.axial_strain;
-                t.peak_sigma1_pa = rec.sigma1_pa;
-                t.peak_sigma3_pa = rec.sigma3_pa;
+                t.peak_axial_strain = ek;
+                t.peak_sigma1_pa = s1;
+                t.peak_sigma3_pa = s3m;
             }
+        }
+        for (const auto &rec : t.records) {
+            const double phi = angle_of(rec.sigma1_pa, rec.sigma3_pa);
             if (rec.axial_strain >= o.critical_from - 1e-12) { csum += phi; c1 += rec.sigma1_pa; c3 += rec.sigma3_pa; ++cn; }
         }
         t.critical_angle_deg = csum / cn;

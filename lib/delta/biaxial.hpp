@@ -8,7 +8,9 @@
 //      frictionless walls (bodies), each one segment that runs past the others' ends, so that a
 //      wall's force is normal to it and its stress is exact: sigma = (sum of K_n x overlap of the
 //      discs touching it) / (length of the sample side).
-//   2. Isotropic compaction with frictionless discs (the densest packing the radii make): every
+//   2. Isotropic compaction with interparticle friction `compaction_friction` (0: frictionless,
+//      the densest packing the radii make; more friction jams the discs in a looser packing, as
+//      a deposit that settled under gravity with its friction on): every
 //      wall is servo-controlled towards sigma_3 (below) until both stresses are within
 //      `tolerance` of sigma_3 and the discs' kinetic energy is below `settle_ke_ratio` x (elastic
 //      energy scale sigma_3^2 A / K_n), or for at most `compaction_max_strain` / strain rate.
@@ -21,8 +23,9 @@
 //      test is quasi-static whatever the radii and pressure. Recorded every `record_every` axial
 //      strain: axial strain, sigma_1 (top and bottom), sigma_3 (sides), volumetric strain.
 //   5. Angles: the mobilised friction angle is asin((sigma_1 - sigma_3) / (sigma_1 + sigma_3)).
-//      Peak: its largest value; critical state: its mean over axial strains from
-//      `critical_from` to `max_axial_strain`.
+//      Peak: its largest value for the stresses averaged over `peak_window` of axial strain
+//      around a record; critical state: its mean over axial strains from `critical_from` to
+//      `max_axial_strain`.
 // Then over all pressures a Mohr-Coulomb envelope: a least-squares line through the Mohr
 // circles' tops, q = a + p sin(phi) with p = (sigma_1 + sigma_3) / 2 and q = (sigma_1 - sigma_3)
 // / 2, gives phi and the cohesion intercept c = a / cos(phi), with their standard errors from the
@@ -54,6 +57,10 @@ struct BiaxialProgress {
 
 struct BiaxialOptions {
     Material material;              // its friction acts only from stage 3 on
+    // Interparticle mu during the compaction (stage 2). 0.1 packs the half-resolution and demo
+    // radii to porosity 0.17-0.18, that of the experiments' deposits (docs/calibration.md);
+    // frictionless compaction packs them denser (0.16).
+    double compaction_friction = 0.1;
     deposition::RadiusSampler radius = deposition::RadiusSampler::truncated_exponential(6.25, 15.625, 7.71);
     bool rotation = false;
     std::size_t discs = 1000;
@@ -67,6 +74,7 @@ struct BiaxialOptions {
     double max_axial_strain = 0.15;
     double critical_from = 0.10;
     double record_every = 0.0025;   // axial strain between records
+    double peak_window = 0.01;      // axial strain over which the peak's stresses are averaged
     double tolerance = 0.01;        // relative stress error accepted at the end of compaction
     double settle_ke_ratio = 1e-4;
     double compaction_max_strain = 1.0;  // bounds each compaction at this / (2 x the lowest pressure's shear rate) (s)

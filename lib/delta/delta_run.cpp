@@ -125,7 +125,41 @@ AnalysisSettings analysis_settings(const scene::SceneSpec &spec) {
     // require a front to drop at least two mean diameters.
     a.front.gap_fill_m = 2.0 * radius.mean();
     a.front.min_front_height_m = 4.0 * radius.mean();
+    a.failure.direction = a.front.direction;
     return a;
+}
+
+void add_failure(const AnalysisSettings &a, io::SnapshotData &s) {
+    if (!s.strain || !s.profile || !s.front) return;
+    const std::size_t n = s.id.size();
+    std::vector<double> xz(2 * n);
+    for (std::size_t i = 0; i < n; ++i) { xz[2 * i] = s.x[i]; xz[2 * i + 1] = s.z[i]; }
+    analysis::FailureInput in;
+    in.n_discs = n;
+    in.disc_xz = xz.data();
+    in.radii = s.radius.data();
+    in.shear_strain = s.strain->max_shear.data();
+    in.n_profile = s.profile->x.size();
+    in.profile_x = s.profile->x.data();
+    in.profile_z = s.profile->z.data();
+    const bool front = (s.front->flags & analysis::front_flag::brink) && (s.front->flags & analysis::front_flag::toe);
+    in.brink_x_m = front ? s.front->brink_x_m : NAN;
+    in.toe_x_m = front ? s.front->toe_x_m : NAN;
+    in.front_height_m = front ? s.front->front_height_m : NAN;
+    const analysis::Failure f = analysis::measure_failure_depth(in, a.failure);
+    io::SnapshotData::Failure out;
+    out.flags = static_cast<std::int32_t>(f.flags);
+    out.band_strain = a.failure.band_strain;
+    out.depth_m = f.depth_m;
+    out.depth_fraction = f.depth_fraction;
+    out.deepest_x_m = f.deepest_x_m;
+    out.deepest_z_m = f.deepest_z_m;
+    out.band_x_min_m = f.band_x_min_m;
+    out.band_x_max_m = f.band_x_max_m;
+    out.band_discs = static_cast<std::int64_t>(f.band_discs);
+    out.bands = static_cast<std::int64_t>(f.bands);
+    out.localised_discs = static_cast<std::int64_t>(f.localised_discs);
+    s.failure = out;
 }
 
 void add_profile_and_front(const AnalysisSettings &a, io::SnapshotData &s) {
@@ -453,6 +487,7 @@ io::SnapshotData DeltaRun::snapshot() const {
             s.strain = std::move(e);
         }
     }
+    add_failure(analysis_, s);
     return s;
 }
 

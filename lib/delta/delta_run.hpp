@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/failure.hpp"
 #include "analysis/front.hpp"
 #include "analysis/strain.hpp"
 #include "core/simulation.hpp"
@@ -46,6 +47,7 @@ struct AnalysisSettings {
     double neighbour_radius_m = 0.0;
     double profile_spacing_m = 0.0;
     analysis::FrontOptions front;
+    analysis::FailureOptions failure;  // direction as the front's; other fields the defaults
 };
 AnalysisSettings analysis_settings(const scene::SceneSpec &spec);
 
@@ -54,6 +56,11 @@ AnalysisSettings analysis_settings(const scene::SceneSpec &spec);
 // half a spacing so no sample sits on a vertical wall. Used for every output of a run, and by
 // `sedem analyse` on files written without them.
 void add_profile_and_front(const AnalysisSettings &a, io::SnapshotData &s);
+
+// Failure depth (docs/analysis.md) of a snapshot that has a profile, a front and incremental
+// strain: the deepest connected band of max shear >= a.failure.band_strain at the front. Does
+// nothing without strain (the snapshot then carries no failure block).
+void add_failure(const AnalysisSettings &a, io::SnapshotData &s);
 
 class DeltaRun {
 public:

@@ -38,6 +38,29 @@ constexpr FrontAttribute kFrontAttributes[] = {
     {"front_height_m", &SnapshotData::Front::front_height_m},
 };
 
+struct FailureAttribute {
+    const char *name;
+    double SnapshotData::Failure::*member;
+};
+constexpr FailureAttribute kFailureAttributes[] = {
+    {"band_strain", &SnapshotData::Failure::band_strain},
+    {"depth_m", &SnapshotData::Failure::depth_m},
+    {"depth_fraction", &SnapshotData::Failure::depth_fraction},
+    {"deepest_x_m", &SnapshotData::Failure::deepest_x_m},
+    {"deepest_z_m", &SnapshotData::Failure::deepest_z_m},
+    {"band_x_min_m", &SnapshotData::Failure::band_x_min_m},
+    {"band_x_max_m", &SnapshotData::Failure::band_x_max_m},
+};
+struct FailureCount {
+    const char *name;
+    std::int64_t SnapshotData::Failure::*member;
+};
+constexpr FailureCount kFailureCounts[] = {
+    {"band_discs", &SnapshotData::Failure::band_discs},
+    {"bands", &SnapshotData::Failure::bands},
+    {"localised_discs", &SnapshotData::Failure::localised_discs},
+};
+
 // ---------------------------------------------------------------------------------------------
 // HDF5 plumbing: silence the library's own error printing while we work, collect its innermost
 // message for ours, and close every handle through RAII.
@@ -156,6 +179,9 @@ void write_u64_attr(const Ctx &c, hid_t loc, const char *name, std::uint64_t v) 
 void write_i32_attr(const Ctx &c, hid_t loc, const char *name, std::int32_t v) {
     write_scalar_attr(c, loc, name, H5T_STD_I32LE, H5T_NATIVE_INT32, v);
 }
+void write_i64_attr(const Ctx &c, hid_t loc, const char *name, std::int64_t v) {
+    write_scalar_attr(c, loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, v);
+}
 
 template <class T> struct H5Types;
 template <> struct H5Types<double> {
@@ -165,6 +191,10 @@ template <> struct H5Types<double> {
 template <> struct H5Types<std::int32_t> {
     static hid_t file() { return H5T_STD_I32LE; }
     static hid_t mem() { return H5T_NATIVE_INT32; }
+};
+template <> struct H5Types<std::int64_t> {
+    static hid_t file() { return H5T_STD_I64LE; }
+    static hid_t mem() { return H5T_NATIVE_INT64; }
 };
 template <> struct H5Types<std::uint64_t> {
     static hid_t file() { return H5T_STD_U64LE; }
@@ -232,6 +262,13 @@ void write_profile_and_front(const Ctx &c, hid_t gid, const SnapshotData &s) {
         Handle fg = create_group(c, gid, "front");
         write_i32_attr(c, fg.get(), "flags", fr.flags);
         for (const auto &a : kFrontAttributes) write_double_attr(c, fg.get(), a.name, fr.*a.member);
+    }
+    if (s.failure) {
+        const auto &fa = *s.failure;
+        Handle fg = create_group(c, gid, "failure");
+        write_i32_attr(c, fg.get(), "flags", fa.flags);
+        for (const auto &a : kFailureAttributes) write_double_attr(c, fg.get(), a.name, fa.*a.member);
+        for (const auto &a : kFailureCounts) write_i64_attr(c, fg.get(), a.name, fa.*a.member);
     }
 }
 
@@ -811,6 +848,14 @@ SnapshotData read_snapshot(const std::string &h5_path, std::size_t index) {
         for (const auto &a : kFrontAttributes) fr.*a.member = read_scalar_attr<double>(c, fg.get(), a.name);
         s.front = fr;
     }
+    if (exists(gid, "failure")) {
+        Handle fg = c.own(H5Gopen2(gid, "failure", H5P_DEFAULT), H5Gclose, "cannot open " + where + "/failure");
+        SnapshotData::Failure fa;
+        fa.flags = read_scalar_attr<std::int32_t>(c, fg.get(), "flags");
+        for (const auto &a : kFailureAttributes) fa.*a.member = read_scalar_attr<double>(c, fg.get(), a.name);
+        for (const auto &a : kFailureCounts) fa.*a.member = read_scalar_attr<std::int64_t>(c, fg.get(), a.name);
+        s.failure = fa;
+    }
     return s;
 }
 
@@ -832,7 +877,7 @@ void replace_profile_and_front(const std::string &h5_path, std::size_t index, co
     c.status = SEDEM_ERR_INTERNAL;
     const std::string where = "/snapshots/" + snapshot_name(index);
     Handle g = c.own(H5Gopen2(f.get(), where.c_str(), H5P_DEFAULT), H5Gclose, "cannot open " + where);
-    for (const char *name : {"profile", "front"})
+    for (const char *name : {"profile", "front", "failure"})
         if (exists(g.get(), name)) c.check(H5Ldelete(g.get(), name, H5P_DEFAULT), std::string("cannot replace ") + name);
     write_profile_and_front(c, g.get(), s);
     c.check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), "cannot flush after writing " + where);

@@ -72,6 +72,14 @@ struct SnapshotData {
         double foreset_dip_deg = 0, foreset_fit_rms_m = 0, front_height_m = 0;
     };
     std::optional<Front> front;
+    struct Failure {  // failure depth at the front from the incremental strain (docs/analysis.md)
+        std::int32_t flags = 0;
+        double band_strain = 0;  // the shear strain of a localised disc used
+        double depth_m = 0, depth_fraction = 0, deepest_x_m = 0, deepest_z_m = 0;
+        double band_x_min_m = 0, band_x_max_m = 0;
+        std::int64_t band_discs = 0, bands = 0, localised_discs = 0;
+    };
+    std::optional<Failure> failure;  // written with the profile and front, when the snapshot has strain
 
     std::size_t disc_count() const { return id.size(); }
     std::size_t segment_count() const { return segment_body.size(); }

@@ -118,5 +118,6 @@ int capi_run_contact_state(void);
 int capi_run_scene(void);
 int capi_run_guard(void);
 int capi_run_analysis(void);
+int capi_run_calibration(void);
 
 #endif

@@ -1,5 +1,5 @@
 /* Analysis: strain between two states (per disc and rasterised), surface profiles (of a simulator
- * and of caller arrays), front metrics and trajectory classes. Success paths, and for each kind of
+ * and of caller arrays), front metrics, trajectory classes and failure depth. Success paths, and for each kind of
  * bad input the status, a message naming the function and the argument, and an output left
  * untouched; buffers too small report *needed. */
 #include "capi_test.h"
@@ -545,6 +545,132 @@ static void test_classify_trajectory_bad_input(void **state) {
     for (int k = 0; k < 3; ++k) assert_int_equal(c[k], 4242);
 }
 
+/* ---- failure depth ---------------------------------------------------------------------------- */
+/* Discs of radius 1 on a square lattice of spacing 2 under the profile z = 0 (x <= 20), a 45 degree
+ * front down to z = -20 (x = 40), flat beyond; a column of localised discs at x = 25 from the
+ * surface down to z = -19: 14 m below the profile there (-5), 0.7 of the 20 m front. */
+#define FD_MAX 2000
+typedef struct failure_scene {
+    size_t n;
+    double xz[2 * FD_MAX], r[FD_MAX], strain[FD_MAX];
+    double px[121], pz[121];
+    sedem_front front;
+} failure_scene;
+
+static double fd_surface(double x) { return x <= 20 ? 0.0 : (x >= 40 ? -20.0 : -(x - 20)); }
+
+static void make_failure_scene(failure_scene *f) {
+    f->n = 0;
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < 20; ++j) {
+            const double x = 1 + 2 * i, z = -39 + 2 * j;
+            if (z + 1 > fd_surface(x)) continue;
+            f->xz[2 * f->n] = x;
+            f->xz[2 * f->n + 1] = z;
+            f->r[f->n] = 1.0;
+            f->strain[f->n] = (x == 25 && z >= -19) ? 0.5 : 0.001;
+            ++f->n;
+        }
+    for (int k = 0; k <= 120; ++k) {
+        f->px[k] = 0.5 * k;
+        f->pz[k] = fd_surface(f->px[k]);
+    }
+    sedem_front_init(&f->front);
+    f->front.flags = SEDEM_FRONT_BRINK | SEDEM_FRONT_TOE;
+    f->front.brink_x_m = 20;
+    f->front.toe_x_m = 40;
+    f->front.front_height_m = 20;
+}
+
+static void test_failure_depth_of_column(void **state) {
+    (void)state;
+    static failure_scene f;
+    make_failure_scene(&f);
+    sedem_failure_options o;
+    memset(&o, 0xEF, sizeof o);
+    sedem_failure_options_init(&o);
+    assert_int_equal(o.struct_size, sizeof(sedem_failure_options));
+    assert_int_equal(o.direction, 1);
+    ASSERT_DBL_EQ(o.band_strain, 0.01);
+    ASSERT_DBL_EQ(o.link_factor, 1.5);
+    ASSERT_DBL_EQ(o.min_band_extent_m, 0.0);
+    ASSERT_DBL_EQ(o.landward_margin_fraction, 0.5);
+    sedem_failure r;
+    sedem_failure_init(&r);
+    ASSERT_OK(NULL, sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, NULL, &r));
+    assert_int_equal(r.flags, SEDEM_FAILURE_FRONT | SEDEM_FAILURE_BAND);
+    ASSERT_DBL_EQ(r.depth_m, 14.0);
+    ASSERT_DBL_EQ(r.depth_fraction, 0.7);
+    ASSERT_DBL_EQ(r.deepest_x_m, 25.0);
+    ASSERT_DBL_EQ(r.deepest_z_m, -19.0);
+    assert_int_equal(r.band_discs, 7); /* z = -19, -17, ..., -7 */
+    assert_int_equal(r.bands, 1);
+    assert_int_equal(r.localised_discs, 7);
+    ASSERT_DBL_EQ(r.min_band_extent_used_m, 10.0);
+    /* A threshold above the column's strain: nothing localised, no band, NaN depth. */
+    o.band_strain = 0.6;
+    ASSERT_OK(NULL, sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r));
+    assert_int_equal(r.flags, SEDEM_FAILURE_FRONT);
+    assert_true(isnan(r.depth_m));
+    /* No brink: no zone. */
+    f.front.flags = SEDEM_FRONT_TOE;
+    ASSERT_OK(NULL, sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, NULL, &r));
+    assert_int_equal(r.flags, 0);
+}
+
+static void test_failure_depth_bad_input(void **state) {
+    (void)state;
+    static failure_scene f;
+    make_failure_scene(&f);
+    sedem_failure_options o;
+    sedem_failure_options_init(&o);
+    sedem_failure r;
+    sedem_failure_init(&r);
+    r.depth_m = CAPI_SENTINEL;
+#define FAILURE_FAIL(call, want, substr)                                 \
+    do {                                                                 \
+        ASSERT_FAIL(NULL, (call), (want), "sedem_measure_failure_depth"); \
+        ASSERT_FAIL(NULL, (call), (want), (substr));                     \
+        ASSERT_DBL_EQ(r.depth_m, CAPI_SENTINEL);                         \
+    } while (0)
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, NULL, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_NULL_ARGUMENT, "disc_xz");
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, NULL, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_NULL_ARGUMENT, "radii");
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, NULL, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_NULL_ARGUMENT, "shear_strain");
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, NULL, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_NULL_ARGUMENT, "profile_x");
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, NULL, &o, &r),
+                 SEDEM_ERR_NULL_ARGUMENT, "front");
+    ASSERT_FAIL(NULL, sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, NULL),
+                SEDEM_ERR_NULL_ARGUMENT, "failure");
+    o.direction = 0;
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "direction");
+    sedem_failure_options_init(&o);
+    o.band_strain = -1;
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "band_strain");
+    sedem_failure_options_init(&o);
+    o.struct_size = 8;
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "struct_size");
+    sedem_failure_options_init(&o);
+    f.r[3] = -1;
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "radii[3]");
+    f.r[3] = 1;
+    f.px[10] = f.px[9];
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "ascending");
+    f.px[10] = 5.0;
+    f.front.struct_size = 4;
+    FAILURE_FAIL(sedem_measure_failure_depth(f.n, f.xz, f.r, f.strain, 121, f.px, f.pz, &f.front, &o, &r),
+                 SEDEM_ERR_INVALID_ARGUMENT, "struct_size");
+#undef FAILURE_FAIL
+}
+
 int capi_run_analysis(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_strain_options_init),
@@ -560,6 +686,8 @@ int capi_run_analysis(void) {
         cmocka_unit_test(test_front_bad_input),
         cmocka_unit_test(test_classify_trajectory),
         cmocka_unit_test(test_classify_trajectory_bad_input),
+        cmocka_unit_test(test_failure_depth_of_column),
+        cmocka_unit_test(test_failure_depth_bad_input),
     };
     return cmocka_run_group_tests_name("capi_analysis", tests, NULL, NULL);
 }

@@ -16,5 +16,6 @@ int main(void) {
     failed += capi_run_scene();
     failed += capi_run_analysis();
     failed += capi_run_guard();
+    failed += capi_run_calibration();
     return failed == 0 ? 0 : 1;
 }

@@ -31,6 +31,7 @@ BiaxialOptions small_sample(double mu) {
     o.confining_pa = {2e6, 10e6};
     o.max_axial_strain = 0.09;
     o.critical_from = 0.05;
+    o.compaction_friction = 0.0;  // the densest packing: samples this small jam when compacted looser
     return o;
 }
 
@@ -109,4 +110,25 @@ TEST(Biaxial, BadOptionsAreRefusedBeforeRunning) {
     o = small_sample(0.3);
     o.servo_alpha = 2.0;
     EXPECT_THROW(measure_biaxial(o), Error);
+    o = small_sample(0.3);
+    o.compaction_friction = -0.1;
+    EXPECT_THROW(measure_biaxial(o), Error);
+    o = small_sample(0.3);
+    o.peak_window = o.max_axial_strain;
+    EXPECT_THROW(measure_biaxial(o), Error);
+}
+
+// Friction during the compaction jams the discs in a looser packing (the porosity of a deposit
+// that settled with its friction on, rather than the densest the radii make).
+TEST(Biaxial, CompactionFrictionLoosensTheSample) {
+    BiaxialOptions o = small_sample(0.3);
+    o.confining_pa = {5e6};
+    o.max_axial_strain = 0.02;
+    o.critical_from = 0.01;
+    const BiaxialResult dense = measure_biaxial(o);
+    o.compaction_friction = 0.3;
+    const BiaxialResult loose = measure_biaxial(o);
+    std::printf("porosity: frictionless compaction %.3f, mu 0.3 compaction %.3f\n", dense.tests[0].porosity,
+                loose.tests[0].porosity);
+    EXPECT_GT(loose.tests[0].porosity, dense.tests[0].porosity + 0.01);
 }

@@ -281,6 +281,19 @@ TEST(DeltaRun, SnapshotsCarryStrainOverTheWindow) {
     EXPECT_EQ(snap.deposition_depth_m.size(), snap.id.size());
     EXPECT_FALSE(snap.profile->x.empty());
     EXPECT_EQ(snap.profile->x.size(), snap.profile->z.size());
+    // The failure block is the failure depth of exactly these strains, profile and front.
+    ASSERT_TRUE(snap.failure);
+    {
+        io::SnapshotData again = snap;
+        again.failure.reset();
+        add_failure(analysis_settings(s), again);
+        ASSERT_TRUE(again.failure);
+        EXPECT_EQ(again.failure->flags, snap.failure->flags);
+        EXPECT_TRUE(std::isnan(snap.failure->depth_m) ? std::isnan(again.failure->depth_m)
+                                                      : again.failure->depth_m == snap.failure->depth_m);
+        EXPECT_EQ(again.failure->localised_discs, snap.failure->localised_discs);
+        EXPECT_EQ(snap.failure->band_strain, analysis::FailureOptions{}.band_strain);
+    }
 
     scene::SceneSpec off = small_fault_scene();
     off.time.output_ka = {30.0};
@@ -290,6 +303,7 @@ TEST(DeltaRun, SnapshotsCarryStrainOverTheWindow) {
     io::SnapshotData p;
     plain.run_until(30.0, [&](double) { p = plain.snapshot(); });
     EXPECT_FALSE(p.strain.has_value());
+    EXPECT_FALSE(p.failure.has_value());
     EXPECT_TRUE(p.profile.has_value());
 }
 

@@ -294,6 +294,8 @@ contains
     integer(c_int64_t), allocatable :: ids(:)
     integer(c_int32_t), allocatable :: classes(:)
     type(sedem_front) :: front
+    type(sedem_failure) :: failure
+    real(c_double) :: col_xz(2, 9), col_r(9), col_strain(9)
     type(sedem_strain_options) :: so
     type(sedem_grid) :: grid
     real(c_double) :: shear, tan_dip
@@ -323,6 +325,21 @@ contains
     call check_status(measure_front(x, z(1:10), front), SEDEM_ERR_INVALID_ARGUMENT, 'x and z sizes')
     call check_status(measure_front(x(1001:1:-1), z, front), SEDEM_ERR_INVALID_ARGUMENT, 'x descending')
     call check(index(sedem_error_message(), 'sedem_measure_front') > 0, 'C message of a handle-free call')
+    ! A column of localised discs (r = 5 m) under the foreset at x = 1100 m, down to z = -150 m:
+    ! 150 - 100 tan 32 below the profile there.
+    do k = 1, 9
+      col_xz(:, k) = [1100.0_c_double, -150.0_c_double + 10.0_c_double * (k - 1)]
+    end do
+    col_r = 5.0_c_double
+    col_strain = 0.5_c_double
+    call check_status(measure_front(x, z, front), SEDEM_OK, 'measure_front again')
+    call check_status(measure_failure_depth(col_xz, col_r, col_strain, x, z, front, failure), SEDEM_OK, &
+                      'measure_failure_depth')
+    call check(failure%flags == ior(SEDEM_FAILURE_FRONT, SEDEM_FAILURE_BAND), 'failure flags')
+    call check(abs(failure%depth_m - (150.0_c_double - 100.0_c_double * tan_dip)) < 1e-9_c_double, 'failure depth')
+    call check(failure%band_discs == 9, 'band discs')
+    call check_status(measure_failure_depth(col_xz, col_r(1:8), col_strain, x, z, front, failure), &
+                      SEDEM_ERR_INVALID_ARGUMENT, 'failure depth sizes')
     ! Simple shear of a square lattice: gamma_max = g sqrt(g^2 + 4) / 2.
     allocate(ids(49), ref_xy(2, 49), cur_xy(2, 49))
     do j = 0, 6

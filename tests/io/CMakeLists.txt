@@ -31,6 +31,9 @@ if(SEDEM_IO_PYTHON AND _sedem_io_py_rc EQUAL 0)
                    ${PROJECT_SOURCE_DIR}/tools/test_plot_delta.py)
   set_tests_properties(io_plot_delta_pytest PROPERTIES FIXTURES_REQUIRED io_sample TIMEOUT 120
                        ENVIRONMENT "SEDEM_RUN_H5=${SEDEM_IO_SAMPLE};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+  add_test(NAME io_fidelity_pytest
+           COMMAND ${SEDEM_IO_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/test_fidelity.py)
+  set_tests_properties(io_fidelity_pytest PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 else()
   message(STATUS "io: no Python with numpy, matplotlib, h5py and pytest; tools/test_plot_delta.py not registered")
 endif()

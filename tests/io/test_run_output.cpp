@@ -189,6 +189,19 @@ SnapshotData with_analysis(std::size_t discs, double time_ka) {
     f.foreset_fit_rms_m = 2.5;
     f.front_height_m = 280.0;
     s.front = f;
+    SnapshotData::Failure fa;
+    fa.flags = 3;
+    fa.band_strain = 0.01;
+    fa.depth_m = 123.25;
+    fa.depth_fraction = 0.44;
+    fa.deepest_x_m = 1300.0;
+    fa.deepest_z_m = -150.5;
+    fa.band_x_min_m = 1210.0;
+    fa.band_x_max_m = nan;
+    fa.band_discs = 41;
+    fa.bands = 2;
+    fa.localised_discs = 5000000000LL;  // beyond 32 bits
+    s.failure = fa;
     return s;
 }
 
@@ -229,7 +242,19 @@ TEST_F(RunOutput, AnalysisBlocksRoundTrip) {
     EXPECT_TRUE(std::isnan(r0.front->toe_x_m));
     EXPECT_EQ(r0.front->foreset_dip_deg, 33.2);
     EXPECT_EQ(r0.front->front_height_m, 280.0);
-    EXPECT_FALSE(r1.strain || r1.profile || r1.front);
+    ASSERT_TRUE(r0.failure);
+    EXPECT_EQ(r0.failure->flags, 3);
+    EXPECT_EQ(r0.failure->band_strain, 0.01);
+    EXPECT_EQ(r0.failure->depth_m, 123.25);
+    EXPECT_EQ(r0.failure->depth_fraction, 0.44);
+    EXPECT_EQ(r0.failure->deepest_x_m, 1300.0);
+    EXPECT_EQ(r0.failure->deepest_z_m, -150.5);
+    EXPECT_EQ(r0.failure->band_x_min_m, 1210.0);
+    EXPECT_TRUE(std::isnan(r0.failure->band_x_max_m));
+    EXPECT_EQ(r0.failure->band_discs, 41);
+    EXPECT_EQ(r0.failure->bands, 2);
+    EXPECT_EQ(r0.failure->localised_discs, 5000000000LL);
+    EXPECT_FALSE(r1.strain || r1.profile || r1.front || r1.failure);
     EXPECT_TRUE(r1.deposition_depth_m.empty());
     EXPECT_EQ(sedem::io::read_string_attribute(file, "/snapshots/000000/strain/rotation", "units"), "rad");
     // ParaView sees the strain fields on the discs of the snapshot that has them.
@@ -433,12 +458,15 @@ TEST_F(RunOutput, ProfileAndFrontAddedToAnExistingFile) {
     auto s = with_analysis(5, 200.0);
     sedem::io::replace_profile_and_front(file, 1, s);
     s.front->brink_x_m = 999.0;
+    s.failure->depth_m = 77.0;
     s.profile->x = {1.0, 2.0};
     s.profile->z = {3.0, 4.0};
     sedem::io::replace_profile_and_front(file, 1, s);
     const SnapshotData r1 = sedem::io::read_snapshot(file, 1), r0 = sedem::io::read_snapshot(file, 0);
     ASSERT_TRUE(r1.front && r1.profile);
     EXPECT_EQ(r1.front->brink_x_m, 999.0);
+    ASSERT_TRUE(r1.failure);
+    EXPECT_EQ(r1.failure->depth_m, 77.0);
     EXPECT_EQ(r1.profile->x, (std::vector<double>{1.0, 2.0}));
     expect_same(r1, snapshot(5, 200.0));  // the rest untouched
     EXPECT_FALSE(r1.strain.has_value());

@@ -114,6 +114,35 @@ def test_measure_front_of_a_wedge():
         sedem.measure_front(x, z, window=3.0)
 
 
+def test_measure_failure_depth_of_a_column():
+    """A square lattice of unit discs under the wedge; a localised column at x = 25 m down to
+    z = -19 m lies 14 m below the profile there (-5 m), 0.7 of the 20 m front."""
+    def surface(x):
+        return np.where(x <= 20, 0.0, np.where(x >= 40, -20.0, -(x - 20)))
+    xs, zs = np.meshgrid(1.0 + 2 * np.arange(30), -39.0 + 2 * np.arange(20))
+    xs, zs = xs.ravel(), zs.ravel()
+    keep = zs + 1 <= surface(xs)
+    xz = np.column_stack([xs[keep], zs[keep]])
+    strain = np.where((xz[:, 0] == 25) & (xz[:, 1] >= -19), 0.5, 0.001)
+    px = 0.5 * np.arange(121)
+    pz = surface(px)
+    front = sedem.measure_front(px, pz, window_m=2.0, min_front_height_m=5.0)
+    assert front.brink_x_m == pytest.approx(20.0, abs=1.0) and front.front_height_m == 20.0
+    f = sedem.measure_failure_depth(xz, np.ones(len(xz)), strain, px, pz, front)
+    assert f.flags == sedem.FailureFlag.FRONT | sedem.FailureFlag.BAND
+    assert f.depth_m == 14.0 and f.depth_fraction == 0.7
+    assert (f.deepest_x_m, f.deepest_z_m) == (25.0, -19.0)
+    assert f.band_discs == 7 and f.bands == 1
+    g = sedem.measure_failure_depth(xz, np.ones(len(xz)), strain, px, pz, front, band_strain=0.6)
+    assert g.flags == sedem.FailureFlag.FRONT and math.isnan(g.depth_m)
+    with pytest.raises(ValueError, match="shear_strain: expected"):
+        sedem.measure_failure_depth(xz, np.ones(len(xz)), strain[:-1], px, pz, front)
+    with pytest.raises(TypeError, match="front: expected a sedem.Front"):
+        sedem.measure_failure_depth(xz, np.ones(len(xz)), strain, px, pz, None)
+    with pytest.raises(sedem.InvalidArgumentError, match="sedem_measure_failure_depth"):
+        sedem.measure_failure_depth(xz, np.ones(len(xz)), strain, px, pz, front, link_factor=0.5)
+
+
 def test_surface_profile_of_known_arrangement():
     segs = [[0.0, 0.0, 10.0, 0.0], [10.0, 0.0, 10.0, 4.0]]   # a floor and a wall
     discs, r = [[1.0, 1.0], [3.0, 1.0]], [1.0, 1.0]
@@ -203,3 +232,22 @@ def test_host_sets_sea_level_and_supply():
             capi.scene_set_sea_level(plain.handle, 1.0)
         with pytest.raises(sedem.WrongOrderError, match="scene"):
             capi.scene_get_supply_rate(plain.handle)
+
+
+def test_calibrate_repose_and_biaxial_of_a_soft_material():
+    """The calibration calls on metre-sized discs with soft springs (seconds): results follow the
+    material; bad options raise with the C function's name."""
+    soft = dict(density=2000.0, normal_stiffness=2e7, shear_stiffness=2.0 / 7.0 * 2e7)
+    small = dict(radius_min=0.5, radius_max=1.0, radius_mean=0.0, viscous_damping=1e3)
+    r = sedem.calibrate_repose(dict(soft, friction=0.3), discs=200, **small)
+    assert r["settled"] == 1 and r["lost"] == 0
+    assert 5.0 < r["angle_deg"] < 80.0 and r["steps"] > 0
+    b = sedem.calibrate_biaxial([2e4, 1e5], dict(soft, friction=0.5), discs=150, compaction_friction=0.0,
+                                max_axial_strain=0.04, critical_from=0.025, **small)
+    assert b["compacted"] == 1
+    assert b["peak_friction_angle_deg"] > 20.0
+    assert b["bulk_friction"] == pytest.approx(math.tan(math.radians(b["peak_friction_angle_deg"])), rel=1e-12)
+    with pytest.raises(TypeError, match="unknown option 'pressures'"):
+        sedem.calibrate_biaxial([1e5], pressures=3)
+    with pytest.raises(sedem.InvalidArgumentError, match="sedem_calibrate_biaxial.*compaction_friction"):
+        sedem.calibrate_biaxial([1e5], dict(soft), compaction_friction=-1.0, **small)

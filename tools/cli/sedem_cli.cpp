@@ -32,6 +32,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <unistd.h>
 
@@ -167,7 +168,7 @@ int calibrate_repose_one(const ReposeArgs &a, std::uint64_t seed, double &angle)
 struct BiaxialArgs {
     std::string scene_path;
     std::size_t discs = 1000, seeds = 3;
-    double mu = -1.0, time_step_safety = -1.0, max_strain = 0.15;
+    double mu = -1.0, time_step_safety = -1.0, max_strain = 0.15, compaction_mu = -1.0;
     std::vector<double> pressures_mpa = {1.0, 5.0, 20.0};
     bool rotation = false;
     CLI::Option *rotation_opt = nullptr, *seed_opt = nullptr;
@@ -182,6 +183,7 @@ int calibrate_biaxial(const BiaxialArgs &a) {
         a.scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(a.scene_path);
     sedem::delta::BiaxialOptions o = sedem::delta::biaxial_options_from_scene(spec);
     if (a.mu >= 0) o.material.friction = a.mu;
+    if (a.compaction_mu >= 0) o.compaction_friction = a.compaction_mu;
     if (a.time_step_safety > 0) o.time_step_safety = a.time_step_safety;
     if (a.rotation_opt->count() > 0) o.rotation = a.rotation;
     if (a.threads >= 0) o.threads = a.threads;
@@ -194,11 +196,11 @@ int calibrate_biaxial(const BiaxialArgs &a) {
     std::fprintf(stderr,
                  "sedem %s calibrate biaxial: %s, material '%s' (mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), %s discs, "
                  "radii %g-%g m (mean %g m), viscous damping %g kg/s/m, normal damping ratio %g, time-step factor %g, %zu discs, "
-                 "seeds %llu-%llu\n",
+                 "compaction mu %g, seeds %llu-%llu\n",
                  sedem::version_string().c_str(), a.scene_path.empty() ? "built-in demo" : a.scene_path.c_str(),
                  spec.supply.material.c_str(), o.material.friction, o.material.normal_stiffness, o.material.shear_stiffness,
                  o.material.density, o.rotation ? "rotating" : "non-rotating", o.radius.min(), o.radius.max(), o.radius.mean(),
-                 o.viscous_damping, o.material.normal_damping_ratio, o.time_step_safety, o.discs,
+                 o.viscous_damping, o.material.normal_damping_ratio, o.time_step_safety, o.discs, o.compaction_friction,
                  static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + a.seeds - 1));
     const auto t0 = std::chrono::steady_clock::now();
     double next_log = 0.0;
@@ -270,18 +272,23 @@ const char *class_name(std::int32_t c) {
     }
 }
 
-int analyse_run(const std::string &path, std::string csv, bool write) {
+int analyse_run(const std::string &path, std::string csv, bool write, double band_strain) {
     const sedem::io::RunMetadata meta = sedem::io::read_metadata(path);
     const sedem::scene::SceneSpec spec = sedem::scene::parse_scene_text(meta.scene_text, path + " (/run/scene_text)");
-    const sedem::delta::AnalysisSettings a = sedem::delta::analysis_settings(spec);
+    sedem::delta::AnalysisSettings a = sedem::delta::analysis_settings(spec);
+    if (band_strain > 0) a.failure.band_strain = band_strain;
     const std::size_t n = sedem::io::snapshot_count(path);
     std::vector<sedem::io::SnapshotData::Front> fronts;
+    std::vector<std::optional<sedem::io::SnapshotData::Failure>> failures;
     std::vector<double> times, brinks;
     for (std::size_t k = 0; k < n; ++k) {
         sedem::io::SnapshotData s = sedem::io::read_snapshot(path, k);
+        s.failure.reset();
         sedem::delta::add_profile_and_front(a, s);
+        sedem::delta::add_failure(a, s);
         if (write) sedem::io::replace_profile_and_front(path, k, s);
         fronts.push_back(*s.front);
+        failures.push_back(s.failure);
         times.push_back(s.time_ka);
     }
     // Trajectory classes between successive snapshots that have a brink; tolerance one mean diameter.
@@ -300,20 +307,35 @@ int analyse_run(const std::string &path, std::string csv, bool write) {
     if (csv.empty()) csv = std::filesystem::path(path).replace_extension(".front.csv").string();
     std::FILE *f = std::fopen(csv.c_str(), "w");
     if (!f) sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "cannot write '", csv, "'");
-    std::fprintf(f, "time_ka,flags,shoreline_x_m,brink_x_m,brink_z_m,toe_x_m,toe_z_m,foreset_dip_deg,foreset_fit_rms_m,front_height_m,trajectory_since_previous\n");
-    std::printf("%8s %10s %10s %9s %10s %9s %9s  %s\n", "time ka", "shore x m", "brink x m", "brink z m", "toe x m",
-                "height m", "dip deg", "trajectory since previous");
+    std::fprintf(f, "time_ka,flags,shoreline_x_m,brink_x_m,brink_z_m,toe_x_m,toe_z_m,foreset_dip_deg,foreset_fit_rms_m,"
+                    "front_height_m,trajectory_since_previous,failure_depth_m,failure_depth_fraction,failure_bands\n");
+    std::printf("%8s %10s %10s %9s %10s %9s %9s %9s %8s  %s\n", "time ka", "shore x m", "brink x m", "brink z m", "toe x m",
+                "height m", "dip deg", "fail. m", "fraction", "trajectory since previous");
     for (std::size_t k = 0; k < n; ++k) {
         const auto &fr = fronts[k];
-        std::fprintf(f, "%.6g,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%s\n", times[k], fr.flags, fr.shoreline_x_m,
-                     fr.brink_x_m, fr.brink_z_m, fr.toe_x_m, fr.toe_z_m, fr.foreset_dip_deg, fr.foreset_fit_rms_m,
-                     fr.front_height_m, cls[k].c_str());
-        std::printf("%8.1f %10.1f %10.1f %9.1f %10.1f %9.1f %9.1f  %s\n", times[k], fr.shoreline_x_m, fr.brink_x_m,
-                    fr.brink_z_m, fr.toe_x_m, fr.front_height_m, fr.foreset_dip_deg, cls[k].c_str());
+        // No strain in the snapshot: the failure columns are empty, not NaN (NaN: no band found).
+        std::string fd, ff, fb;
+        if (failures[k]) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.4f", failures[k]->depth_m);
+            fd = buf;
+            std::snprintf(buf, sizeof buf, "%.4f", failures[k]->depth_fraction);
+            ff = buf;
+            fb = std::to_string(failures[k]->bands);
+        }
+        std::fprintf(f, "%.6g,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%s,%s,%s,%s\n", times[k], fr.flags,
+                     fr.shoreline_x_m, fr.brink_x_m, fr.brink_z_m, fr.toe_x_m, fr.toe_z_m, fr.foreset_dip_deg,
+                     fr.foreset_fit_rms_m, fr.front_height_m, cls[k].c_str(), fd.c_str(), ff.c_str(), fb.c_str());
+        std::printf("%8.1f %10.1f %10.1f %9.1f %10.1f %9.1f %9.1f %9.1f %8.2f  %s\n", times[k], fr.shoreline_x_m,
+                    fr.brink_x_m, fr.brink_z_m, fr.toe_x_m, fr.front_height_m, fr.foreset_dip_deg,
+                    failures[k] ? failures[k]->depth_m : NAN, failures[k] ? failures[k]->depth_fraction : NAN,
+                    cls[k].c_str());
     }
     std::fclose(f);
-    std::printf("(NaN: not found; trajectory tolerance %.1f m = one mean diameter)\nwrote %s%s\n", tol, csv.c_str(),
-                write ? " and the profile/front of every snapshot into the run file" : "");
+    std::printf("(NaN: not found; trajectory tolerance %.1f m = one mean diameter; failure: bands of max shear >= %g,"
+                " needs the strain_tracking effect)\nwrote %s%s\n",
+                tol, a.failure.band_strain, csv.c_str(),
+                write ? " and the profile/front/failure of every snapshot into the run file" : "");
     return 0;
 }
 }  // namespace
@@ -336,6 +358,10 @@ int main(int argc, char **argv) {
     an_cmd->add_option("run", an_path, "Run file (HDF5) written by sedem run")->required();
     an_cmd->add_option("--csv", an_csv, "Table to write (default: <run stem>.front.csv beside the file)");
     an_cmd->add_flag("--no-write", an_no_write, "Leave the run file unchanged");
+    double an_band_strain = 0;
+    an_cmd->add_option("--band-strain", an_band_strain,
+                       "Incremental max shear strain of a localised disc for the failure depth (default 0.01)")
+        ->check(CLI::PositiveNumber);
 
     auto *cal_cmd = app.add_subcommand("calibrate", "Calibrate a scene's material");
     cal_cmd->require_subcommand(1);
@@ -376,6 +402,9 @@ int main(int argc, char **argv) {
     biax_cmd->add_option("--time-step-safety", ba.time_step_safety,
                          "Time-step factor: dt = factor sqrt(m_min/K_n) (default: the scene's time.time_step_safety)")
         ->check(CLI::Range(1e-6, 1.41));
+    biax_cmd->add_option("--compaction-mu", ba.compaction_mu,
+                         "Interparticle friction while the sample is compacted (default 0.1: the deposits' porosity)")
+        ->check(CLI::NonNegativeNumber);
     biax_cmd->add_option("--max-strain", ba.max_strain, "Axial strain at the end of the shear (critical state over its last third)")
         ->capture_default_str()->check(CLI::Range(0.01, 0.49));
     biax_cmd->add_option("--csv", ba.csv, "Write every test's stress-strain records to this CSV file");
@@ -384,7 +413,7 @@ int main(int argc, char **argv) {
 
     if (*an_cmd) {
         try {
-            return analyse_run(an_path, an_csv, !an_no_write);
+            return analyse_run(an_path, an_csv, !an_no_write, an_band_strain);
         } catch (const sedem::Error &e) {
             std::fprintf(stderr, "sedem: %s\n", e.what());
             return 2;

@@ -8,17 +8,20 @@ names without the ``sedem_`` prefix:
 - :class:`Scene`: a simulator made from a scene file that runs a whole delta experiment in
   geological time (ka);
 - analysis functions on arrays: :func:`surface_profile_of`, :func:`measure_front`,
-  :func:`strain_between`, :func:`strain_grid`, :func:`classify_trajectory`;
+  :func:`measure_failure_depth`, :func:`strain_between`, :func:`strain_grid`,
+  :func:`classify_trajectory`;
+- calibration of a material: :func:`calibrate_repose`, :func:`calibrate_biaxial`;
 - :class:`SedemError` and one subclass per C status code;
 - :mod:`sedem.capi`: the C functions one to one (SWIG), for what the layer above leaves out.
 
 Units are SI (per metre of thickness); see docs/python.md.
 """
 from . import capi
-from .analysis import (Front, classify_trajectory, measure_front, strain_between, strain_grid,
-                       surface_profile, surface_profile_of)
-from .constants import (Accuracy, DiscRecord, Effect, Field, FrontFlag, InstabilityCause, Placement,
-                        StrainComponent, TrajectoryClass)
+from .analysis import (Failure, Front, classify_trajectory, measure_failure_depth, measure_front,
+                       strain_between, strain_grid, surface_profile, surface_profile_of)
+from .calibration import calibrate_biaxial, calibrate_repose
+from .constants import (Accuracy, DiscRecord, Effect, FailureFlag, Field, FrontFlag, InstabilityCause,
+                        Placement, StrainComponent, TrajectoryClass)
 from .errors import (BufferTooSmallError, EffectOffError, InstabilityError, InternalError,
                      InvalidArgumentError, NullArgumentError, OutOfMemoryError, SedemError,
                      UnknownIdError, UnstableTimeStepError, WrongOrderError)
@@ -30,8 +33,9 @@ abi_version = capi.abi_version()
 
 __all__ = [
     "Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "Front",
-    "surface_profile", "surface_profile_of", "measure_front", "strain_between", "strain_grid",
-    "classify_trajectory", "Accuracy", "DiscRecord", "Effect", "Field", "FrontFlag", "InstabilityCause", "Placement",
+    "Failure", "surface_profile", "surface_profile_of", "measure_front", "measure_failure_depth",
+    "strain_between", "strain_grid", "classify_trajectory", "calibrate_repose", "calibrate_biaxial", "Accuracy", "DiscRecord", "Effect",
+    "FailureFlag", "Field", "FrontFlag", "InstabilityCause", "Placement",
     "StrainComponent", "TrajectoryClass", "SedemError", "NullArgumentError",
     "InvalidArgumentError", "UnknownIdError", "BufferTooSmallError", "WrongOrderError",
     "UnstableTimeStepError", "EffectOffError", "OutOfMemoryError", "InternalError",

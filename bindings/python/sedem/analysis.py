@@ -10,10 +10,10 @@ import numpy as np
 
 from . import capi
 from ._convert import fill_struct, float_array, id_array, struct_dict
-from .constants import FrontFlag, StrainComponent
+from .constants import FailureFlag, FrontFlag, StrainComponent
 
-__all__ = ["Front", "surface_profile", "surface_profile_of", "measure_front", "strain_between",
-           "strain_grid", "classify_trajectory"]
+__all__ = ["Front", "Failure", "surface_profile", "surface_profile_of", "measure_front",
+           "measure_failure_depth", "strain_between", "strain_grid", "classify_trajectory"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,66 @@ def measure_front(x, z, **options):
     values = struct_dict(front)
     values["flags"] = FrontFlag(values["flags"])
     return Front(**{k: values[k] for k in Front.__dataclass_fields__})
+
+
+@dataclass(frozen=True)
+class Failure:
+    """Failure depth at a delta front (``sedem_failure``); quantities not found are NaN.
+
+    flags: :class:`FailureFlag` of what was found (FRONT: the front had a brink and a toe;
+    BAND: a band of localised shear reached into the front zone).
+    depth_m: depth below the profile of the deepest such band (m).
+    depth_fraction: depth_m / the front height.
+    deepest_x_m, deepest_z_m: centre of that band's deepest disc in the zone (m).
+    band_discs: discs in that band; band_x_min_m, band_x_max_m: their x-range (m).
+    bands: bands reaching into the zone; localised_discs: discs at or above the threshold.
+    min_band_extent_used_m: the minimum band extent used (m).
+    """
+    flags: FailureFlag
+    depth_m: float
+    depth_fraction: float
+    deepest_x_m: float
+    deepest_z_m: float
+    band_discs: int
+    band_x_min_m: float
+    band_x_max_m: float
+    bands: int
+    localised_discs: int
+    min_band_extent_used_m: float
+
+
+def measure_failure_depth(discs_xz, radii, shear_strain, profile_x, profile_z, front, **options):
+    """Depth below the surface profile of the deepest connected band of localised shear at the
+    delta front (docs/analysis.md, "Failure depth"); returns a :class:`Failure`.
+
+    discs_xz (n, 2) disc centres (m), radii (n,) (m), shear_strain (n,) per disc (e.g. the
+    ``MAX_SHEAR`` column of :func:`strain_between`; NaN = not measured), the profile
+    profile_x / profile_z (m, x strictly ascending) and its :class:`Front` (from
+    :func:`measure_front`). Keyword options (``sedem_failure_options``): direction (+1 / -1),
+    band_strain (0.01), link_factor (1.5), min_band_extent_m (m; 0 = 10 mean radii),
+    landward_margin_fraction (0.5). No front or no band is a result (flags), not an error.
+    """
+    discs = float_array("discs_xz", discs_xz, columns=2)
+    r = float_array("radii", radii, ndim=1)
+    g = float_array("shear_strain", shear_strain, ndim=1)
+    for name, a in (("radii", r), ("shear_strain", g)):
+        if a.shape[0] != discs.shape[0]:
+            raise ValueError(f"{name}: expected {discs.shape[0]} values (one per disc), got {a.shape[0]}")
+    px = float_array("profile_x", profile_x, ndim=1)
+    pz = float_array("profile_z", profile_z, ndim=1)
+    if pz.shape != px.shape:
+        raise ValueError(f"profile_z: expected {px.shape[0]} values (one per profile_x), got {pz.shape[0]}")
+    if not isinstance(front, Front):
+        raise TypeError(f"front: expected a sedem.Front (from measure_front), got {type(front).__name__}")
+    c_front = capi.front()
+    for k in Front.__dataclass_fields__:
+        setattr(c_front, k, int(getattr(front, k)) if k in ("flags", "foreset_samples") else getattr(front, k))
+    opts = fill_struct(capi.failure_options(), options, "measure_failure_depth")
+    out = capi.failure()
+    capi.measure_failure_depth(discs, r, g, px, pz, c_front, opts, out)
+    values = struct_dict(out)
+    values["flags"] = FailureFlag(values["flags"])
+    return Failure(**{k: values[k] for k in Failure.__dataclass_fields__})
 
 
 def _strain_inputs(ref_ids, ref_xy, cur_ids, cur_xy):

@@ -10,6 +10,7 @@ always match include/sedem/sedem.h).
   NEIGHBOURS — the columns of :func:`sedem.strain_between`.
 - :class:`FrontFlag` (IntFlag): SHORELINE, BRINK, TOE, TOE_AT_END, FORESET — what
   :func:`sedem.measure_front` found.
+- :class:`FailureFlag` (IntFlag): FRONT, BAND — what :func:`sedem.measure_failure_depth` found.
 - :class:`TrajectoryClass` (IntEnum): STATIONARY, PROGRADATION, AGGRADATION, RETROGRADATION,
   FALL — brink-trajectory classes (:func:`sedem.classify_trajectory`).
 - :class:`Accuracy` (IntEnum): DRAFT, STANDARD, REFERENCE — presets of the numerical knobs
@@ -24,7 +25,7 @@ import enum
 
 from . import capi
 
-__all__ = ["Effect", "Field", "Placement", "StrainComponent", "FrontFlag", "TrajectoryClass",
+__all__ = ["Effect", "Field", "Placement", "StrainComponent", "FrontFlag", "FailureFlag", "TrajectoryClass",
            "Accuracy", "DiscRecord", "InstabilityCause", "effect_flags", "field_value", "placement_value",
            "disc_record_value", "accuracy_value"]
 
@@ -51,6 +52,8 @@ StrainComponent = enum.IntEnum("StrainComponent",
 StrainComponent.__doc__ = "Columns of the incremental strain, ``SEDEM_STRAIN_*``."
 FrontFlag = enum.IntFlag("FrontFlag", _sorted(_members("FRONT_")), module=__name__)
 FrontFlag.__doc__ = "What a front measurement found, ``SEDEM_FRONT_*``."
+FailureFlag = enum.IntFlag("FailureFlag", _sorted(_members("FAILURE_")), module=__name__)
+FailureFlag.__doc__ = "What a failure-depth measurement found, ``SEDEM_FAILURE_*``."
 TrajectoryClass = enum.IntEnum("TrajectoryClass", _sorted(_members("TRAJECTORY_")),
                                module=__name__)
 TrajectoryClass.__doc__ = "Brink-trajectory interval classes, ``SEDEM_TRAJECTORY_*``."
