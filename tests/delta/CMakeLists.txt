@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
-add_executable(sedem_delta_tests test_delta_run.cpp test_repose.cpp test_biaxial.cpp)
+add_executable(sedem_delta_tests test_delta_run.cpp test_repose.cpp test_biaxial.cpp test_calibration.cpp
+  test_rough_basement.cpp)
 target_link_libraries(sedem_delta_tests PRIVATE sedem_delta GTest::gtest GTest::gtest_main)
+target_compile_definitions(sedem_delta_tests PRIVATE SEDEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 include(GoogleTest)
-gtest_discover_tests(sedem_delta_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(sedem_delta_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
