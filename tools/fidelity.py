@@ -297,6 +297,20 @@ def deposit_porosity(run: Run, t: float, samples: int = 20000, seed: int = 1) ->
     return 1.0 - covered / inside if inside >= 100 else math.nan
 
 
+def deposit_reach(run: Run, t: float, quantile: float = 0.99) -> float:
+    """Seaward reach of the deposit (m): the x (along the supply direction) that this fraction of
+    the disc area lies landward of. On a tilted floor the analysis's toe (slope below 5 degrees)
+    can lie anywhere on the apron, so translation down the floor is measured with the reach."""
+    s = run.at(t)
+    if s is None or len(s.x) == 0:
+        return math.nan
+    d = int(run.scene.get("supply", {}).get("direction", 1)) or 1
+    order = np.argsort(d * s.x)
+    area = np.cumsum((s.r ** 2)[order])
+    k = int(np.searchsorted(area, quantile * area[-1]))
+    return float(s.x[order][min(k, len(order) - 1)])
+
+
 def localised_fraction(run: Run, t: float, x_from: float, x_to: float) -> float:
     """Fraction of the discs with x in [x_from, x_to] whose incremental max shear is localised."""
     s = run.at(t)
@@ -400,10 +414,10 @@ def claims() -> list[Claim]:
         Claim(3, "evolves like Exp 2 up to 200 ka: brink", "alike", "largest |brink x - Exp 2's ensemble mean| at 100 and 200 ka, m (holds <= 300)",
               lambda r, e: max(abs(r.f(t, "brink_x_m") - ens_mean(e, 2, lambda q: q.f(t, "brink_x_m"))) for t in (100.0, 200.0)),
               lambda v, r, e: v <= 300.0, "{:.0f}"),
-        Claim(3, "toe translates downslope from 300 ka", "toe translation", "toe advance 300-500 ka minus Exp 2's ensemble mean advance, m (holds > 2 mean diameters)",
-              lambda r, e: (r.f(500.0, "toe_x_m") - r.f(300.0, "toe_x_m"))
-              - ens_mean(e, 2, lambda q: q.f(500.0, "toe_x_m") - q.f(300.0, "toe_x_m")),
-              lambda v, r, e: v > 4.0 * r.mean_radius, "{:.0f}"),
+        Claim(3, "toe translates downslope from 300 ka", "toe translation",
+              "seaward reach of the deposit (99 % of the disc area) at 500 ka minus Exp 2's ensemble mean, m (holds > 10 mean diameters)",
+              lambda r, e: deposit_reach(r, 500.0) - ens_mean(e, 2, lambda q: deposit_reach(q, 500.0)),
+              lambda v, r, e: v > 20.0 * r.mean_radius, "{:.0f}"),
         Claim(3, "folding and thrusting at the toe at 400-500 ka", "toe shortening",
               "horizontal strain of the lower third of the front, 400-500 ka (holds < 0)",
               lambda r, e: toe_horizontal_strain(r, 400.0, 500.0), lambda v, r, e: v < 0.0, "{:.4f}"),
@@ -485,15 +499,16 @@ def fronts_table(ensembles, scene_of) -> str:
         if not runs:
             continue
         out.write(f"\n**Exp {exp}** (`{scene_of[exp]}`, seeds {', '.join(str(r.seed) for r in runs)}):\n\n")
-        out.write("| time (ka) | brink x (m) | brink z (m) | toe x (m) | front height (m) | foreset dip (°) | "
-                  "failure depth / height | classes since previous |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n")
+        out.write("| time (ka) | brink x (m) | brink z (m) | toe x (m) | reach x (m) | front height (m) | foreset dip (°) | "
+                  "failure depth / height | classes since previous |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
         times = sorted(set().union(*[set(r.front) for r in runs]))
         for t in times:
             cls = [r.front.get(t, {}).get("trajectory_since_previous", "") for r in runs]
             cls_text = ", ".join(ABBREV.get(c, c) for c in cls if c) or ""
             fail = [max_failure_fraction(r, (t,)) for r in runs]
             out.write(f"| {t:g} | {spread([r.f(t, 'brink_x_m') for r in runs])} | {spread([r.f(t, 'brink_z_m') for r in runs])} | "
-                      f"{spread([r.f(t, 'toe_x_m') for r in runs])} | {spread([r.f(t, 'front_height_m') for r in runs])} | "
+                      f"{spread([r.f(t, 'toe_x_m') for r in runs])} | {spread([deposit_reach(r, t) for r in runs])} | "
+                      f"{spread([r.f(t, 'front_height_m') for r in runs])} | "
                       f"{spread([r.f(t, 'foreset_dip_deg') for r in runs], '{:.1f}')} | {spread(fail, '{:.2f}')} | {cls_text} |\n")
         por = [deposit_porosity(r, t) for r in runs for t in (300.0, 400.0)]
         out.write(f"\nDeposit porosity at 300 and 400 ka: {spread(por, '{:.3f}')}.\n")

@@ -95,3 +95,12 @@ def test_verdict_needs_two_thirds_of_the_seeds():
     assert fidelity.Row(1, "s", c, [30.0, 40.0, 40.0], [True, False, False]).verdict() == "not reproduced"
     assert fidelity.Row(1, "s", c, [], []).verdict() == "no runs"
     assert "±" in fidelity.Row(1, "s", c, [30.0, 31.0, 40.0], [True, True, False]).value_text()
+
+
+def test_deposit_reach_is_an_area_quantile():
+    x = np.arange(100.0)
+    s = snap(0.0, x, np.zeros(100))
+    run = run_of([s], {})
+    assert fidelity.deposit_reach(run, 0.0, 0.99) == 98.0  # 99 of 100 equal discs lie at or before x = 98
+    run.scene = {"supply": {"direction": -1}}
+    assert fidelity.deposit_reach(run, 0.0, 0.99) == 1.0
