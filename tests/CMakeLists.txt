@@ -7,6 +7,8 @@ add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(delta)
 add_subdirectory(analysis)
+# The `sedem` command.
+add_subdirectory(cli)
 # The C BMI face (issue 5).
 add_subdirectory(bmi)
 # Language bindings (issue 5).
