@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# The acceptance runs at half resolution: the paper's five experiments, two at a time on 1 thread
-# each (about 15-30 min per experiment on the 2-core machine). Results in out/expN_half_resolution/.
+# The acceptance ensemble: the paper's five experiments at half resolution over seeds 1-3 (or the
+# seeds given), two members at a time on one thread each, then the fidelity scorecard written into
+# docs/experiments.md:
+#   bash scripts/run-acceptance.sh ["SEEDS"]
+# 15 members of 13-20 min each on the 2-core machine: about 2 hours. Members already run are
+# skipped (scripts/run-seeds.sh), so an interrupted ensemble goes on where it stopped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-run() { bash scripts/run-experiment.sh "$1" 1 > /dev/null; echo "$1: $(tail -2 out/$1/log.txt | head -1)"; }
-run exp1_half_resolution & run exp2_half_resolution & wait
-run exp3_half_resolution & run exp4_half_resolution & wait
-run exp5_half_resolution
+seeds=${1:-"1 2 3"}
+for s in $seeds; do
+  for e in 1 2 3 4 5; do echo "exp${e}_half_resolution $s"; done
+done | xargs -P 2 -L 1 bash scripts/run-seeds.sh
+.venv/bin/python tools/fidelity.py --update-doc docs/experiments.md

@@ -14,7 +14,8 @@ scene=examples/scenes/$name.yaml
 grep -q '^seed: ' "$scene" || { echo "$scene has no top-level 'seed:' line" >&2; exit 2; }
 bin=out/$name/bin
 mkdir -p "$bin"
-cp build/tools/cli/sedem "$bin/sedem"
+# Copied under a new name and renamed, so members of this scene still running keep their binary.
+cp build/tools/cli/sedem "$bin/sedem.$$" && mv -f "$bin/sedem.$$" "$bin/sedem"
 member() {
   local seed=$1 dir=out/$name/seed-$1
   if [ -f "$dir/log.txt" ] && tail -n 1 "$dir/log.txt" | grep -q '^wall time'; then return 0; fi

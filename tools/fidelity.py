@@ -45,8 +45,12 @@ EXPERIMENTS = {
 # A localised disc for the scorecard's strain measures: the failure-depth threshold of the library
 # (sedem_failure_options_init), incremental max shear over the 1.5 ka window.
 BAND_STRAIN = 0.01
+# Ensembles of other scenes that some claims read: the Exp 1 failure-depth record (an output every
+# 5 ka over 300-500 ka; examples/scenes/exp1_failure_record.yaml).
+RECORDS = ("exp1_failure_record",)
 FRACTION_DEEP = 1.0 / 3.0  # "deep": a band reaching a third of the front height
 AGREE = 2.0 / 3.0          # a claim holds for an ensemble in at least this fraction of its seeds
+MIN_SEEDS = 3              # ... of at least this many seeds
 
 
 # ---- one run ------------------------------------------------------------------------------------
@@ -345,6 +349,7 @@ class Claim:
     value: Callable[[Run, dict], object]   # (run, ensembles) -> float or str
     holds: Callable[[object, Run, dict], bool]
     fmt: str = "{:.1f}"
+    source: str | None = None  # a scene of RECORDS whose ensemble the claim reads instead
 
 
 def ens_mean(ensembles, exp, fn):
@@ -378,7 +383,7 @@ def claims() -> list[Claim]:
                    "mean deposit thickness 0-500 m seaward of the toe at 100 ka, mean diameters (holds < 1)",
                    lambda r, e: bottomset_thickness(r, 100.0), lambda v, r, e: v < 1.0, "{:.2f}")
     out = []
-    for exp in (1, 2, 3):
+    for exp in (1, 2, 3, 4, 5):
         out.append(Claim(exp, dip.text, dip.paper, dip.measure, dip.value, dip.holds))
         out.append(Claim(exp, bottom.text, bottom.paper, bottom.measure, bottom.value, bottom.holds, bottom.fmt))
     iv1 = [(100.0, 200.0), (200.0, 300.0), (300.0, 400.0), (400.0, 500.0)]
@@ -395,6 +400,10 @@ def claims() -> list[Claim]:
         Claim(1, "internal failure on large scoop-shaped surfaces at 300-500 ka", "deep listric surfaces",
               "largest failure depth / front height at 300, 400, 500 ka (holds >= 1/3)",
               lambda r, e: max_failure_fraction(r, (300.0, 400.0, 500.0)), lambda v, r, e: v >= FRACTION_DEEP, "{:.2f}"),
+        Claim(1, "deep failure at the front at some time in 300-500 ka (1.5 ka windows every 5 ka)", "deep listric surfaces",
+              "windows with a band reaching 1/3 of the front height, of 41 (holds >= 1)",
+              lambda r, e: float(sum(1 for t in r.front if 300.0 <= t <= 500.0 and max_failure_fraction(r, (t,)) >= FRACTION_DEEP)),
+              lambda v, r, e: v >= 1, "{:.1f}", source="exp1_failure_record"),
         Claim(1, "basement fault propagates up into the delta by 500 ka", "topsets cut and offset",
               "median cumulative shear within 4 mean radii of the fault's upward projection / elsewhere in the cover (holds >= 2)",
               lambda r, e: fault_localisation(r, 500.0), lambda v, r, e: v >= 2.0),
@@ -411,7 +420,7 @@ def claims() -> list[Claim]:
                                 for t in (100.0, 200.0)), key=lambda q: -abs(q - 1.0)),
               lambda v, r, e: all(0.75 <= r.f(t, "front_height_m") / ens_mean(e, 2, lambda q: q.f(t, "front_height_m")) <= 1.25
                                   for t in (100.0, 200.0)), "{:.2f}"),
-        Claim(3, "evolves like Exp 2 up to 200 ka: brink", "alike", "largest |brink x - Exp 2's ensemble mean| at 100 and 200 ka, m (holds <= 300)",
+        Claim(3, "evolves like Exp 2 up to 200 ka: brink", "alike", "largest distance of the brink from Exp 2's ensemble mean brink at 100 and 200 ka, m (holds <= 300)",
               lambda r, e: max(abs(r.f(t, "brink_x_m") - ens_mean(e, 2, lambda q: q.f(t, "brink_x_m"))) for t in (100.0, 200.0)),
               lambda v, r, e: v <= 300.0, "{:.0f}"),
         Claim(3, "toe translates downslope from 300 ka", "toe translation",
@@ -452,6 +461,8 @@ class Row:
         n = len(self.agree)
         if n == 0:
             return "no runs"
+        if n < MIN_SEEDS:
+            return f"too few seeds ({n})"
         k = sum(self.agree)
         return "holds" if k >= AGREE * n - 1e-9 else "not reproduced"
 
@@ -467,7 +478,7 @@ class Row:
 def score(ensembles: dict[int, list[Run]], scene_of: dict[int, str]) -> list[Row]:
     rows = []
     for c in claims():
-        runs = ensembles.get(c.exp, [])
+        runs = ensembles.get(c.source if c.source else c.exp, [])
         values, agree = [], []
         for r in runs:
             try:
@@ -477,7 +488,7 @@ def score(ensembles: dict[int, list[Run]], scene_of: dict[int, str]) -> list[Row
                 v, ok = math.nan, False
             values.append(v)
             agree.append(ok)
-        rows.append(Row(c.exp, scene_of.get(c.exp, ""), c, values, agree))
+        rows.append(Row(c.exp, c.source or scene_of.get(c.exp, ""), c, values, agree))
     return sorted(rows, key=lambda row: row.exp)
 
 
@@ -494,7 +505,7 @@ def fronts_table(ensembles, scene_of) -> str:
     """Per experiment and output time: brink x, front height, foreset dip, failure depth fraction
     and the discs' deposit porosity, mean ± sd over the seeds."""
     out = io.StringIO()
-    for exp in sorted(ensembles):
+    for exp in sorted(e for e in ensembles if isinstance(e, int)):
         runs = ensembles[exp]
         if not runs:
             continue
@@ -525,7 +536,9 @@ def markdown(rows: list[Row], ensembles) -> str:
         out.write(f"| {r.exp} | {r.claim.text} | {r.claim.paper} | {r.claim.measure} | {r.value_text()} | "
                   f"{sum(r.agree)} of {n} | **{r.verdict()}** |\n")
     seeds = {e: sorted(x.seed for x in runs) for e, runs in ensembles.items()}
-    out.write("\nSeeds per experiment: " + "; ".join(f"Exp {e}: {', '.join(map(str, s)) or 'none'}" for e, s in sorted(seeds.items())) + ".\n")
+    label = lambda e: f"Exp {e}" if isinstance(e, int) else f"`{e}`"  # noqa: E731
+    out.write("\nSeeds per ensemble: " + "; ".join(f"{label(e)}: {', '.join(map(str, s)) or 'none'}"
+                                                   for e, s in sorted(seeds.items(), key=lambda kv: str(kv[0]))) + ".\n")
     return out.getvalue()
 
 
@@ -548,6 +561,18 @@ def find_ensembles(root: str, sedem: str, which: int) -> tuple[dict[int, list[Ru
             runs.append(run)
         ens[exp] = runs
         scene_of[exp] = name
+    for name in RECORDS if which == 0 else ():
+        runs = []
+        for p in sorted(glob.glob(os.path.join(root, name, "seed-*", "run.h5"))):
+            try:
+                run = load_run(p, sedem)
+            except (OSError, subprocess.CalledProcessError, KeyError) as e:
+                print(f"fidelity: skipping {p}: {e}", file=sys.stderr)
+                continue
+            end = float(run.scene.get("time", {}).get("duration_ka", math.nan))
+            if any(abs(t - end) < 1e-6 for t in run.snapshots):
+                runs.append(run)
+        ens[name] = runs
     return ens, scene_of
 
 

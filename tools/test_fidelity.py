@@ -94,6 +94,7 @@ def test_verdict_needs_two_thirds_of_the_seeds():
     assert fidelity.Row(1, "s", c, [30.0, 31.0, 40.0], [True, True, False]).verdict() == "holds"
     assert fidelity.Row(1, "s", c, [30.0, 40.0, 40.0], [True, False, False]).verdict() == "not reproduced"
     assert fidelity.Row(1, "s", c, [], []).verdict() == "no runs"
+    assert fidelity.Row(1, "s", c, [30.0, 31.0], [True, True]).verdict() == "too few seeds (2)"
     assert "±" in fidelity.Row(1, "s", c, [30.0, 31.0, 40.0], [True, True, False]).value_text()
 
 
