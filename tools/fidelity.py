@@ -24,6 +24,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -92,7 +93,8 @@ class Run:
 
 def analyse(path: str, sedem: str) -> list[dict]:
     """The front table of `sedem analyse` for every snapshot of a run file (the file unchanged)."""
-    tmp = path + ".fidelity.csv"
+    fd, tmp = tempfile.mkstemp(suffix=".front.csv")
+    os.close(fd)
     try:
         subprocess.run([sedem, "analyse", path, "--no-write", "--csv", tmp], check=True,
                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -275,7 +275,7 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
             return false;
         };
         report("compaction");
-        // The frictionless compaction closes the walls up to 10 x the lowest pressure's shear rate.
+        // The compaction closes the walls up to 10 x the lowest pressure's shear rate.
         const std::uint64_t prep_steps = prep.step_count();
         t.compacted = hold(prep, o.compaction_max_strain / (2.0 * rate_min), 10.0 * rate_min);
         t.steps += prep.step_count() - prep_steps;
