@@ -162,10 +162,12 @@ def basement_top(snap: Snapshot, x: np.ndarray) -> np.ndarray:
 
 
 # ---- measures -------------------------------------------------------------------------------------
-def mean_dip(run: Run, times=(100, 200, 300, 400, 500)) -> float:
-    dips = [run.f(t, "foreset_dip_deg") for t in times]
+def median_dip(run: Run) -> float:
+    """Median foreset dip over the run's snapshots from 100 ka on: one snapshot of a front a few
+    discs high (a new wedge after a backstep) does not decide it."""
+    dips = [run.f(t, "foreset_dip_deg") for t in run.front if t >= 100.0 - 1e-9]
     dips = [d for d in dips if math.isfinite(d)]
-    return float(np.mean(dips)) if dips else math.nan
+    return float(np.median(dips)) if dips else math.nan
 
 
 def bottomset_thickness(run: Run, t: float, reach_m: float = 500.0) -> float:
@@ -379,8 +381,8 @@ def old_front_fraction(r: Run, t: float, ref: float = 250.0) -> float:
 
 
 def claims() -> list[Claim]:
-    dip = Claim(0, "foresets dip c. 30-35 degrees", "30-35 deg", "mean foreset dip over 100-500 ka (holds within 29-36 deg)",
-                lambda r, e: mean_dip(r), lambda v, r, e: 29.0 <= v <= 36.0)
+    dip = Claim(0, "foresets dip c. 30-35 degrees", "30-35 deg", "median foreset dip over the snapshots, 100-500 ka (holds within 29-36 deg)",
+                lambda r, e: median_dip(r), lambda v, r, e: 29.0 <= v <= 36.0)
     bottom = Claim(0, "true bottomsets practically absent at 100 ka", "absent",
                    "mean deposit thickness 0-500 m seaward of the toe at 100 ka, mean diameters (holds < 1)",
                    lambda r, e: bottomset_thickness(r, 100.0), lambda v, r, e: v < 1.0, "{:.2f}")
@@ -436,9 +438,10 @@ def claims() -> list[Claim]:
               lambda r, e: ABBREV[classes(r, [(250.0, 300.0)])[0]],
               seq_holds([(250.0, 300.0)], [("retrogradation",)]), "{}"),
         Claim(4, "the abandoned front stabilises (300-400 ka)", "failure almost ceases",
-              "localised fraction of the 250 ka front's discs at 300 and 400 ka / Exp 1's same measure (holds < 0.5)",
-              lambda r, e: np.mean([old_front_fraction(r, t) for t in (300.0, 400.0)])
-              / max(ens_mean(e, 1, lambda q: float(np.mean([old_front_fraction(q, t) for t in (300.0, 400.0)]))), 1e-9),
+              "localised fraction of the discs of the 250 ka front at 300 and 400 ka, over the same in Exp 5 "
+              "(the same delta until 250 ka, then loaded) (holds < 0.5)",
+              lambda r, e: float(np.mean([old_front_fraction(r, t) for t in (300.0, 400.0)]))
+              / max(ens_mean(e, 5, lambda q: float(np.mean([old_front_fraction(q, t) for t in (300.0, 400.0)]))), 1e-9),
               lambda v, r, e: v < 0.5, "{:.2f}"),
         Claim(5, "renewed progradation at 300-500 ka", "P, P, P", "brink trajectory classes of 250-300, 300-400, 400-500 ka",
               lambda r, e: ",".join(ABBREV[c] for c in classes(r, [(250.0, 300.0), (300.0, 400.0), (400.0, 500.0)])),
