@@ -1127,21 +1127,24 @@ void check_common(const char *fn, int32_t rotation, double damping, double safet
 }
 }  // namespace
 
+// The calibration calls' default radii: the half-resolution experiments' (truncated
+// exponential 12.5-31.25 m, mean 15.42 m), at their time-step factor.
+constexpr double kCalRadiusMin = 12.5, kCalRadiusMax = 31.25, kCalRadiusMean = 15.42, kCalTimeStepSafety = 0.3;
+
 extern "C" {
 
 SEDEM_API void sedem_repose_options_init(sedem_repose_options *o) {
     if (!o) return;
     std::memset(o, 0, sizeof *o);
     o->struct_size = sizeof *o;
-    // The half-resolution experiments' radii; the other defaults are ReposeOptions' own.
-    const sedem::delta::ReposeOptions d;
-    o->radius_min = 12.5;
-    o->radius_max = 31.25;
-    o->radius_mean = 15.42;
+    const sedem::delta::ReposeOptions d;  // the other defaults are ReposeOptions' own
+    o->radius_min = kCalRadiusMin;
+    o->radius_max = kCalRadiusMax;
+    o->radius_mean = kCalRadiusMean;
     o->rotation = d.rotation ? 1 : 0;
     o->viscous_damping = d.viscous_damping;
     o->gravity = d.gravity;
-    o->time_step_safety = 0.3;
+    o->time_step_safety = kCalTimeStepSafety;
     o->discs = d.discs;
     o->discs_per_pour = d.discs_per_pour;
     o->seed = d.seed;
@@ -1194,12 +1197,12 @@ SEDEM_API void sedem_biaxial_options_init(sedem_biaxial_options *o) {
     std::memset(o, 0, sizeof *o);
     o->struct_size = sizeof *o;
     const sedem::delta::BiaxialOptions d;
-    o->radius_min = 12.5;
-    o->radius_max = 31.25;
-    o->radius_mean = 15.42;
+    o->radius_min = kCalRadiusMin;
+    o->radius_max = kCalRadiusMax;
+    o->radius_mean = kCalRadiusMean;
     o->rotation = d.rotation ? 1 : 0;
     o->viscous_damping = d.viscous_damping;
-    o->time_step_safety = 0.3;
+    o->time_step_safety = kCalTimeStepSafety;
     o->discs = d.discs;
     o->seed = d.seed;
     o->threads = d.threads;

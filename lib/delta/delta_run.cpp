@@ -129,11 +129,19 @@ AnalysisSettings analysis_settings(const scene::SceneSpec &spec) {
     return a;
 }
 
+namespace {
+// A snapshot's disc centres as the x z pairs the analysis functions take.
+std::vector<double> disc_centres(const io::SnapshotData &s) {
+    std::vector<double> xz(2 * s.id.size());
+    for (std::size_t i = 0; i < s.id.size(); ++i) { xz[2 * i] = s.x[i]; xz[2 * i + 1] = s.z[i]; }
+    return xz;
+}
+}  // namespace
+
 void add_failure(const AnalysisSettings &a, io::SnapshotData &s) {
     if (!s.strain || !s.profile || !s.front) return;
     const std::size_t n = s.id.size();
-    std::vector<double> xz(2 * n);
-    for (std::size_t i = 0; i < n; ++i) { xz[2 * i] = s.x[i]; xz[2 * i + 1] = s.z[i]; }
+    const std::vector<double> xz = disc_centres(s);
     analysis::FailureInput in;
     in.n_discs = n;
     in.disc_xz = xz.data();
@@ -173,8 +181,7 @@ void add_profile_and_front(const AnalysisSettings &a, io::SnapshotData &s) {
         }
         for (double x = lo + 0.5 * a.profile_spacing_m; x < hi; x += a.profile_spacing_m) prof.x.push_back(x);
     }
-    std::vector<double> xz(2 * n);
-    for (std::size_t i = 0; i < n; ++i) { xz[2 * i] = s.x[i]; xz[2 * i + 1] = s.z[i]; }
+    const std::vector<double> xz = disc_centres(s);
     analysis::SurfaceInput in;
     in.n_discs = n;
     in.disc_xz = xz.data();
@@ -464,8 +471,7 @@ io::SnapshotData DeltaRun::snapshot() const {
         // No reference: the output is earlier than one window into the run, or the state has
         // no disc yet; the snapshot then carries no strain block.
         if (ref != references_.end() && !ref->ids.empty() && !s.id.empty()) {
-            std::vector<double> cur_xz(2 * s.id.size());
-            for (std::size_t i = 0; i < s.id.size(); ++i) { cur_xz[2 * i] = s.x[i]; cur_xz[2 * i + 1] = s.z[i]; }
+            const std::vector<double> cur_xz = disc_centres(s);
             analysis::StrainOptions so;
             so.neighbour_radius_m = analysis_.neighbour_radius_m;
             so.min_neighbours = spec_.analysis.strain_min_neighbours;
