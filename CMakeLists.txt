@@ -13,7 +13,7 @@ option(SEDEM_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 # Effects whose stepping loops are compiled in (bit mask of sedem_effect, default all). Only the
 # effects benchmark (bench/perf.py) builds with less, to show that an effect compiled in but off
 # costs nothing against the same loop with it compiled out.
-set(SEDEM_COMPILED_EFFECTS 31 CACHE STRING "Bit mask of the effects compiled into the stepper (31 = all)")
+set(SEDEM_COMPILED_EFFECTS all CACHE STRING "Bit mask of the effects compiled into the stepper, or all")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -43,8 +43,13 @@ string(REGEX MATCH "count = ([0-9]+)" _sedem_count_match "${_sedem_count_line}")
 set(_sedem_effect_count ${CMAKE_MATCH_1})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS lib/physics/effects.hpp)
 math(EXPR _sedem_last_mask "(1 << ${_sedem_effect_count}) - 1")
+if(SEDEM_COMPILED_EFFECTS STREQUAL "all")
+  set(_sedem_compiled ${_sedem_last_mask})
+else()
+  set(_sedem_compiled ${SEDEM_COMPILED_EFFECTS})
+endif()
 foreach(mask RANGE 0 ${_sedem_last_mask})
-  math(EXPR _outside "${mask} & ~${SEDEM_COMPILED_EFFECTS}")
+  math(EXPR _outside "${mask} & ~${_sedem_compiled}")
   if(_outside EQUAL 0)
     set(SEDEM_EFFECT_MASK ${mask})
     configure_file(lib/core/stepper_effects.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/stepper/stepper_effects_${mask}.cpp @ONLY)
@@ -96,7 +101,7 @@ if(SEDEM_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     endforeach()
   endif()
 endif()
-target_compile_definitions(sedem_core PRIVATE SEDEM_COMPILED_EFFECTS=${SEDEM_COMPILED_EFFECTS})
+target_compile_definitions(sedem_core PRIVATE SEDEM_COMPILED_EFFECTS=${_sedem_compiled})
 
 # The installed shared library: only sedem_* symbols are exported (visibility + version script).
 add_library(sedem SHARED lib/capi/capi.cpp)

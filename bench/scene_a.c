@@ -1,7 +1,7 @@
 /* scene_a: the Scene A kernel benchmark — a settled pile of 20,000 discs, timed in sedem.
  *
  *   bench_scene_a --dump settled.dump [--steps N] [--warmup N] [--threads T]
- *                 [--wall-left X] [--wall-right X] [--at-rest] [--rotation]
+ *                 [--wall-left X] [--wall-right X] [--at-rest] [--rotation] [--rolling MU_R]
  *
  * Reads a LAMMPS `write_dump all custom FILE id x y radius mass` snapshot (the peer scene's
  * settled.dump, see bench/README.md; optional vx vy columns are used as initial velocities),
@@ -89,7 +89,7 @@ static sedem_sim *g_sim = NULL;
 static void usage(FILE *f) {
     fprintf(f,
             "usage: bench_scene_a (--dump PATH | --layer N) [--steps N] [--warmup N] [--threads T]\n"
-            "                     [--wall-left X] [--wall-right X] [--at-rest] [--rotation]\n"
+            "                     [--wall-left X] [--wall-right X] [--at-rest] [--rotation] [--rolling MU_R]\n"
             "                     [--write-state PATH]\n"
             "  --dump PATH    LAMMPS write_dump custom file with columns x y radius [id mass vx vy]\n"
             "  --layer N      instead of a dump: a packed layer of N discs (r %g m, %d rows, triangular\n"
@@ -102,6 +102,8 @@ static void usage(FILE *f) {
             "                 (default -40 and 8040)\n"
             "  --at-rest      ignore vx vy columns of the dump (start from rest)\n"
             "  --rotation     discs rotate (SEDEM_EFFECT_ROTATION), as LAMMPS's nve/sphere does\n"
+            "  --rolling MU_R discs rotate with rolling resistance of coefficient MU_R (> 0) at every\n"
+            "                 contact, walls included (SEDEM_EFFECT_ROLLING_RESISTANCE)\n"
             "  --perturb      move the first disc by one unit in the last place of x: the size of a\n"
             "                 rounding-level difference, to compare two builds' trajectories against\n"
             "  --write-state PATH\n"
@@ -317,6 +319,7 @@ int main(int argc, char **argv) {
     uint64_t steps = 10000, warmup = 500, threads64 = 1;
     double wall_l = WALL_XL, wall_r = WALL_XR;
     int use_v = 1, rotation = 0, perturb = 0;
+    double rolling = 0.0; /* rolling friction of discs and walls; > 0 turns on rolling resistance */
     const char *state_path = NULL;
     uint64_t layer_n = 0;
     for (int a = 1; a < argc; ++a) {
@@ -333,6 +336,7 @@ int main(int argc, char **argv) {
         else if (!strcmp(o, "--steps")) { if (!parse_u64(v, &steps)) goto bad; }
         else if (!strcmp(o, "--warmup")) { if (!parse_u64(v, &warmup)) goto bad; }
         else if (!strcmp(o, "--threads")) { if (!parse_u64(v, &threads64) || threads64 > 1024) goto bad; }
+        else if (!strcmp(o, "--rolling")) { if (!parse_double(v, &rolling) || !(rolling > 0)) goto bad; rotation = 1; }
         else if (!strcmp(o, "--wall-left")) { if (!parse_double(v, &wall_l)) goto bad; }
         else if (!strcmp(o, "--wall-right")) { if (!parse_double(v, &wall_r)) goto bad; }
         else { fprintf(stderr, "scene_a: unknown option %s\n", o); usage(stderr); return 2; }
@@ -388,7 +392,8 @@ int main(int argc, char **argv) {
 
     sedem_options opt;
     sedem_options_init(&opt);
-    opt.effects = SEDEM_EFFECT_VISCOUS_DAMPING | (rotation ? SEDEM_EFFECT_ROTATION : 0u);
+    opt.effects = SEDEM_EFFECT_VISCOUS_DAMPING | (rotation ? SEDEM_EFFECT_ROTATION : 0u) |
+                  (rolling > 0 ? SEDEM_EFFECT_ROLLING_RESISTANCE : 0u);
     opt.threads = (int)threads64;
     opt.domain_min[0] = dom_x0; opt.domain_min[1] = -1000.0;
     opt.domain_max[0] = dom_x1; opt.domain_max[1] = 5000.0;
@@ -408,6 +413,7 @@ int main(int argc, char **argv) {
     mat.shear_stiffness = KT;
     mat.friction = MU;
     mat.normal_damping_ratio = 0.0;
+    mat.rolling_friction = rolling;
     int32_t mid;
     CHECK(sedem_add_material(sim, &mat, &mid));
 
@@ -421,6 +427,10 @@ int main(int argc, char **argv) {
     const double right_xy[] = {wall_r, 0.0, wall_r, WALL_TOP};
     CHECK(sedem_add_polyline(sim, walls_body, left_xy, 2, 0, NULL));
     CHECK(sedem_add_polyline(sim, walls_body, right_xy, 2, 0, NULL));
+    if (rolling > 0) {
+        CHECK(sedem_set_body_rolling_friction(sim, floor_body, rolling));
+        CHECK(sedem_set_body_rolling_friction(sim, walls_body, rolling));
+    }
 
     int32_t *mats = malloc(d.n * sizeof *mats);
     if (!mats) { fprintf(stderr, "scene_a: out of memory\n"); return 1; }
@@ -459,11 +469,11 @@ int main(int argc, char **argv) {
     CHECK(sedem_get_disc_count(sim, &count));
     CHECK(sedem_get_lost_count(sim, &lost));
     const double nd = (double)d.n;
-    printf("SEDEM_BENCH threads=%d rotation=%d discs=%zu steps=%llu warmup=%llu seconds=%.6f ns_per_particle_step=%.3f "
+    printf("SEDEM_BENCH threads=%d rotation=%d rolling=%g discs=%zu steps=%llu warmup=%llu seconds=%.6f ns_per_particle_step=%.3f "
            "contacts_per_disc=%.4f contacts_per_disc_after_warmup=%.4f contacts=%llu boundary_contacts=%llu "
            "coordination=%.4f rebuilds=%llu rebuilds_total=%llu max_overlap_ratio=%.4g kinetic_energy=%.6g "
            "lost=%llu dt=%.6g walls=%g,%g memory_bytes=%zu bytes_per_disc=%.1f\n",
-           (int)threads64, rotation, d.n, (unsigned long long)steps, (unsigned long long)warmup, seconds,
+           (int)threads64, rotation, rolling, d.n, (unsigned long long)steps, (unsigned long long)warmup, seconds,
            1e9 * seconds / (nd * (double)steps), 2.0 * (double)dg.contact_count / nd, cpd_warm,
            (unsigned long long)dg.contact_count, (unsigned long long)dg.boundary_contact_count,
            (2.0 * (double)dg.contact_count + (double)dg.boundary_contact_count) / nd,

@@ -34,7 +34,7 @@ module sedem
   ! ---- effects (bits of sedem_options%effects) ----------------------------------------------
   integer(c_int32_t), parameter, public :: &
     SEDEM_EFFECT_ROTATION = 1, SEDEM_EFFECT_NORMAL_DASHPOT = 2, SEDEM_EFFECT_VISCOUS_DAMPING = 4, &
-    SEDEM_EFFECT_BODY_MOTION = 8, SEDEM_EFFECT_ENERGY_TRACKING = 16
+    SEDEM_EFFECT_BODY_MOTION = 8, SEDEM_EFFECT_ENERGY_TRACKING = 16, SEDEM_EFFECT_ROLLING_RESISTANCE = 32
 
   ! ---- instability causes, fields, placements -------------------------------------------------
   integer(c_int32_t), parameter, public :: &
@@ -102,6 +102,8 @@ module sedem
     real(c_double) :: shear_stiffness        ! N/m per m
     real(c_double) :: friction
     real(c_double) :: normal_damping_ratio
+    real(c_double) :: rolling_friction
+    real(c_double) :: rolling_damping_ratio
   end type
 
   !> sedem_diagnostics
@@ -241,6 +243,7 @@ module sedem
   public :: sedem_options_init, sedem_instability_init, sedem_get_instability, sedem_options_set_accuracy
   public :: sedem_create, sedem_destroy, sedem_get_effects
   public :: sedem_material_init, sedem_add_material, sedem_get_material_count
+  public :: sedem_set_body_rolling_friction
   public :: sedem_add_body, sedem_add_polyline, sedem_set_body_motion, sedem_get_body_count
   public :: sedem_get_segment_count, sedem_get_segments, sedem_get_body_pose
   public :: sedem_add_elements, sedem_get_segment_radii
@@ -344,6 +347,14 @@ module sedem
       type(c_ptr), value :: sim
       real(c_double), value :: friction
       integer(c_int32_t), intent(out) :: body_id
+      integer(c_int) :: status
+    end function
+    function sedem_set_body_rolling_friction(sim, body_id, rolling_friction) &
+        bind(C, name="sedem_set_body_rolling_friction") result(status)
+      import :: c_ptr, c_int, c_int32_t, c_double
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: body_id
+      real(c_double), value :: rolling_friction
       integer(c_int) :: status
     end function
     function sedem_add_polyline(sim, body_id, xy, n_points, closed, first_segment) &
@@ -840,6 +851,7 @@ module sedem
     procedure :: add_material => sim_add_material
     procedure :: material_count => sim_material_count
     procedure :: add_body => sim_add_body
+    procedure :: set_body_rolling_friction => sim_set_body_rolling_friction
     procedure :: add_polyline => sim_add_polyline
     procedure :: add_elements => sim_add_elements
     procedure :: get_segment_radii => sim_get_segment_radii
@@ -1139,6 +1151,16 @@ contains
     integer(c_int) :: st
     call sim_reset(this)
     st = sedem_add_body(this%handle, friction, id)
+  end function
+
+  !> Rolling friction (>= 0) of a body against discs, for SEDEM_EFFECT_ROLLING_RESISTANCE.
+  function sim_set_body_rolling_friction(this, id, rolling_friction) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_int32_t), intent(in) :: id
+    real(c_double), intent(in) :: rolling_friction
+    integer(c_int) :: st
+    call sim_reset(this)
+    st = sedem_set_body_rolling_friction(this%handle, id, rolling_friction)
   end function
 
   !> Add a polyline of vertices xy(1:2, n) (m) to a body; closed (default .false.) joins the last

@@ -104,6 +104,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_handle_call(sedem_add_material)
 %sedem_handle_call(sedem_get_material_count)
 %sedem_handle_call(sedem_add_body)
+%sedem_handle_call(sedem_set_body_rolling_friction)
 %sedem_handle_call(sedem_py_add_polyline)
 %sedem_handle_call(sedem_set_body_motion)
 %sedem_handle_call(sedem_get_body_count)

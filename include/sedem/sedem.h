@@ -105,7 +105,12 @@ typedef enum sedem_effect {
     SEDEM_EFFECT_BODY_MOTION = 1u << 3,
     /* Dissipated-energy accounting (viscous, dashpot and frictional slip work), 1 double per disc
      * and per neighbour pair. Off: sedem_diagnostics reports dissipated energy as not tracked. */
-    SEDEM_EFFECT_ENERGY_TRACKING = 1u << 4
+    SEDEM_EFFECT_ENERGY_TRACKING = 1u << 4,
+    /* Rolling resistance at every contact (Ai et al. 2011, "type C": an elastic-plastic rolling
+     * spring with a dashpot; docs/physics.md), strength given per material and per body as a
+     * rolling friction coefficient. Needs SEDEM_EFFECT_ROTATION (sedem_create refuses it alone).
+     * Keeps one more double of history per contact. */
+    SEDEM_EFFECT_ROLLING_RESISTANCE = 1u << 5
 } sedem_effect;
 
 /* ---------------------------------------------------------------------------------------------
@@ -198,9 +203,10 @@ SEDEM_API sedem_status sedem_get_effects(const sedem_sim *sim, uint32_t *effects
  *   normal and shear stiffness: harmonic mean 2 k_a k_b / (k_a + k_b) (springs in series, scaled
  *     so that identical materials keep their own value);
  *   friction: the smaller of the two (the weaker surface controls sliding);
- *   normal damping ratio: arithmetic mean.
- * Disc-boundary contacts use the disc material's stiffnesses and damping ratio and the body's
- * friction coefficient.
+ *   normal damping ratio: arithmetic mean;
+ *   rolling friction: the smaller of the two; rolling damping ratio: arithmetic mean.
+ * Disc-boundary contacts use the disc material's stiffnesses and damping ratios and the body's
+ * friction and rolling friction coefficients.
  * ------------------------------------------------------------------------------------------- */
 typedef struct sedem_material {
     size_t struct_size;            /* sizeof(sedem_material); set by sedem_material_init */
@@ -209,6 +215,11 @@ typedef struct sedem_material {
     double shear_stiffness;        /* K_s >= 0, N/m per metre (0: no tangential force); default 2/7 * 1e10 */
     double friction;               /* Coulomb coefficient mu >= 0; default 0.5 */
     double normal_damping_ratio;   /* zeta in [0, 1) for NORMAL_DASHPOT; default 0 */
+    /* Rolling resistance (added in 0.2; callers built against 0.1 get the defaults). */
+    double rolling_friction;       /* mu_r >= 0 for ROLLING_RESISTANCE: the rolling torque is capped
+                                      at mu_r R_r F_n (R_r = r_i r_j / (r_i + r_j), a disc's r
+                                      against a boundary); > 0 needs the effect; default 0 */
+    double rolling_damping_ratio;  /* eta_r in [0, 1) of the rolling dashpot; default 0.3 */
 } sedem_material;
 
 SEDEM_API void sedem_material_init(sedem_material *material);
@@ -229,6 +240,11 @@ SEDEM_API sedem_status sedem_get_material_count(const sedem_sim *sim, int32_t *c
 /* Add a body with its own friction coefficient (>= 0; 0 is a frictionless base). It starts at
  * rest; its id (0, 1, ...) is written to *body_id. */
 SEDEM_API sedem_status sedem_add_body(sedem_sim *sim, double friction, int32_t *body_id);
+
+/* Rolling friction mu_r (>= 0) of a body against discs, for SEDEM_EFFECT_ROLLING_RESISTANCE
+ * (> 0 needs it); a new body has 0. SEDEM_ERR_UNSTABLE_TIME_STEP if it would make an explicit time
+ * step unstable. */
+SEDEM_API sedem_status sedem_set_body_rolling_friction(sedem_sim *sim, int32_t body_id, double rolling_friction);
 
 /* Add a polyline of n_points >= 2 vertices xy[2*n_points] (m, in the body's current position)
  * to a body, as n_points-1 connected segments (n_points if closed != 0). The index of its first

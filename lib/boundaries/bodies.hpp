@@ -14,6 +14,7 @@ namespace sedem {
 
 struct Body {
     double friction = 0.5;
+    double rolling_friction = 0.0;  // mu_r against discs, with rolling resistance
     // Motion (constant until changed).
     double vx = 0.0, vy = 0.0, omega = 0.0;
     // Pose: rotation angle since the reference and the pivot's current and reference positions.
@@ -138,12 +139,13 @@ struct Segments {
 // vectorised wall loop reads them per disc-segment candidate, and GCC does not vectorise gathers
 // of fields from an array of Body structs.
 struct BodyArrays {
-    std::vector<double> friction, vx, vy, omega, pivot_x, pivot_y;
+    std::vector<double> friction, rolling_friction, vx, vy, omega, pivot_x, pivot_y;
     void assign(const std::vector<Body> &bodies) {
         const std::size_t n = bodies.size();
-        friction.resize(n); vx.resize(n); vy.resize(n); omega.resize(n); pivot_x.resize(n); pivot_y.resize(n);
+        friction.resize(n); rolling_friction.resize(n); vx.resize(n); vy.resize(n); omega.resize(n); pivot_x.resize(n); pivot_y.resize(n);
         for (std::size_t b = 0; b < n; ++b) {
             friction[b] = bodies[b].friction;
+            rolling_friction[b] = bodies[b].rolling_friction;
             vx[b] = bodies[b].vx; vy[b] = bodies[b].vy; omega[b] = bodies[b].omega;
             pivot_x[b] = bodies[b].pivot_x; pivot_y[b] = bodies[b].pivot_y;
         }

@@ -239,20 +239,37 @@ SEDEM_API void sedem_material_init(sedem_material *m) {
     m->shear_stiffness = d.shear_stiffness;
     m->friction = d.friction;
     m->normal_damping_ratio = d.normal_damping_ratio;
+    m->rolling_friction = d.rolling_friction;
+    m->rolling_damping_ratio = d.rolling_damping_ratio;
 }
+
+namespace {
+// The one reading of a caller's sedem_material. A caller built against 0.1 passes the struct
+// without the rolling fields (its struct_size ends before them) and gets their defaults; any other
+// size must hold the whole struct.
+sedem::Material material_of(const char *fn, const sedem_material *m) {
+    if (!m) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, fn, ": material is NULL");
+    constexpr std::size_t v01 = offsetof(sedem_material, rolling_friction);  // the struct of 0.1
+    if (m->struct_size != v01) require_struct(fn, m->struct_size, sizeof(sedem_material));
+    sedem::Material out;
+    out.density = m->density;
+    out.normal_stiffness = m->normal_stiffness;
+    out.shear_stiffness = m->shear_stiffness;
+    out.friction = m->friction;
+    out.normal_damping_ratio = m->normal_damping_ratio;
+    if (m->struct_size != v01) {
+        out.rolling_friction = m->rolling_friction;
+        out.rolling_damping_ratio = m->rolling_damping_ratio;
+    }
+    return out;
+}
+}  // namespace
 
 SEDEM_API sedem_status sedem_add_material(sedem_sim *sim, const sedem_material *material, int32_t *material_id) {
     SEDEM_HANDLE("sedem_add_material");
     return guard(sim, [&] {
         require("sedem_add_material", material, material_id);
-        require_struct("sedem_add_material", material->struct_size, sizeof(sedem_material));
-        sedem::Material m;
-        m.density = material->density;
-        m.normal_stiffness = material->normal_stiffness;
-        m.shear_stiffness = material->shear_stiffness;
-        m.friction = material->friction;
-        m.normal_damping_ratio = material->normal_damping_ratio;
-        *material_id = sim->sim.add_material(m);
+        *material_id = sim->sim.add_material(material_of("sedem_add_material", material));
     });
 }
 
@@ -271,6 +288,11 @@ SEDEM_API sedem_status sedem_add_body(sedem_sim *sim, double friction, int32_t *
         require("sedem_add_body", body_id);
         *body_id = sim->sim.add_body(friction);
     });
+}
+
+SEDEM_API sedem_status sedem_set_body_rolling_friction(sedem_sim *sim, int32_t body_id, double rolling_friction) {
+    SEDEM_HANDLE("sedem_set_body_rolling_friction");
+    return guard(sim, [&] { sim->sim.set_body_rolling_friction(body_id, rolling_friction); });
 }
 
 SEDEM_API sedem_status sedem_add_polyline(sedem_sim *sim, int32_t body_id, const double *xy, size_t n_points,
@@ -1095,18 +1117,6 @@ SEDEM_API sedem_status sedem_classify_trajectory(size_t n, const double *brink_x
 
 // --- calibration ----------------------------------------------------------------------------------
 namespace {
-sedem::Material material_of(const char *fn, const sedem_material *m) {
-    require_named(fn, "material", m);
-    require_struct(fn, m->struct_size, sizeof(sedem_material));
-    sedem::Material out;
-    out.density = m->density;
-    out.normal_stiffness = m->normal_stiffness;
-    out.shear_stiffness = m->shear_stiffness;
-    out.friction = m->friction;
-    out.normal_damping_ratio = m->normal_damping_ratio;
-    return out;
-}
-
 sedem::deposition::RadiusSampler radii_of(const char *fn, double rmin, double rmax, double rmean) {
     if (!(std::isfinite(rmin) && rmin > 0 && std::isfinite(rmax) && rmax >= rmin))
         sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": radii need 0 < radius_min <= radius_max (m), got ", rmin, ", ", rmax);

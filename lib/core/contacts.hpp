@@ -42,7 +42,13 @@ struct PairList {
 
     std::vector<std::uint32_t> i, j;  // rows, i < j, sorted by i (a row's partners in cell order)
     std::vector<std::uint32_t> start; // row r's pairs are [start[r], start[r+1])
-    std::vector<double> xs;           // tangential spring history (m); 0 when apart
+    // Contact history: history_size doubles per pair, as the contact law declares them
+    // (physics/contact_law.hpp), all 0 when apart; slot c of every pair together (pair k's at
+    // hist[c * size() + k]), so that the pass reads and writes each slot contiguously.
+    std::size_t history_size = 1;
+    std::vector<double> hist;
+    double &history(std::size_t k, std::size_t c) { return hist[c * size() + k]; }
+    double history(std::size_t k, std::size_t c) const { return hist[c * size() + k]; }
     // Each pair's force of the current pass lives only while its block is swept, in the sweeping
     // thread's scratch (per pair of the block: force on i from j, x and y interleaved (N/m); with
     // rotation the torques on i and j (N m/m); with energy tracking the dissipated work (J/m)):
@@ -72,7 +78,7 @@ struct PairList {
     std::size_t memory_bytes() const {
         std::size_t b = 0;
         auto add = [&b](const auto &v) { b += v.capacity() * sizeof(v[0]); };
-        add(i); add(j); add(start); add(block_start); add(xs); add(scratch); add(late_acc); add(late_acc_t);
+        add(i); add(j); add(start); add(block_start); add(hist); add(scratch); add(late_acc); add(late_acc_t);
         add(block_cross); add(cross_f); add(cross_tj);
         add(late_rows); add(late_start); add(late_pair); add(block_late);
         return b;
@@ -83,12 +89,15 @@ struct WallList {
     // Candidates sorted by disc row: for row p, entries [start[p], start[p+1]).
     std::vector<std::uint32_t> start, segment;
     std::vector<std::uint32_t> row;    // each candidate's row (the pass sweeps a block's candidates in one loop)
-    std::vector<double> xs;            // tangential spring history (m)
+    std::size_t history_size = 1;      // contact history as in PairList
+    std::vector<double> hist;
+    double &history(std::size_t w, std::size_t c) { return hist[c * size() + w]; }
+    double history(std::size_t w, std::size_t c) const { return hist[c * size() + w]; }
     std::vector<std::int32_t> side;    // side of the segment when the contact began (+1, -1); 0 = apart
                                        // (32-bit, the width of the pass's other integers, so its loop vectorises)
     std::size_t size() const { return segment.size(); }
     std::size_t memory_bytes() const {
-        return start.capacity() * 4 + segment.capacity() * 4 + row.capacity() * 4 + xs.capacity() * 8 + side.capacity() * 4;
+        return start.capacity() * 4 + segment.capacity() * 4 + row.capacity() * 4 + hist.capacity() * 8 + side.capacity() * 4;
     }
 };
 

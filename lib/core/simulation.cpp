@@ -12,8 +12,6 @@
 
 #include "boundaries/wall_contact.hpp"
 #include "core/error.hpp"
-#include "physics/normal_spring.hpp"
-#include "physics/tangential_spring.hpp"
 
 namespace sedem {
 
@@ -23,6 +21,9 @@ bool finite(double v) { return std::isfinite(v); }
 
 Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
     if (o.effects & ~effect::all) fail(SEDEM_ERR_INVALID_ARGUMENT, "effects: unknown bits 0x", std::hex, o.effects & ~effect::all);
+    if (!effect::valid(o.effects))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "effects: SEDEM_EFFECT_ROLLING_RESISTANCE needs SEDEM_EFFECT_ROTATION (a disc that "
+             "cannot turn has nothing to resist rolling)");
     if (o.threads < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "threads must be >= 0 (0 = OpenMP default), got ", o.threads);
     for (int d = 0; d < 2; ++d) {
         if (!finite(o.domain_min[d]) || !finite(o.domain_max[d]) || !(o.domain_max[d] > o.domain_min[d]))
@@ -53,6 +54,8 @@ Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
              compiled_effects(), " (CMake SEDEM_COMPILED_EFFECTS)");
     pairs_.start.assign(1, 0);
     walls_.start.assign(1, 0);
+    pairs_.history_size = walls_.history_size = contact_history_size(o.effects);
+    elastic_energy_ = elastic_energy_table_[o.effects];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -71,9 +74,15 @@ int Simulation::add_material(const Material &m) {
     if (m.normal_damping_ratio > 0 && !(opt_.effects & effect::normal_dashpot))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "material normal_damping_ratio is ", m.normal_damping_ratio,
              " but SEDEM_EFFECT_NORMAL_DASHPOT is off");
+    if (!finite(m.rolling_friction) || m.rolling_friction < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_friction must be finite and >= 0, got ", m.rolling_friction);
+    if (!finite(m.rolling_damping_ratio) || m.rolling_damping_ratio < 0 || m.rolling_damping_ratio >= 1)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_damping_ratio must be in [0, 1), got ", m.rolling_damping_ratio);
+    if (m.rolling_friction > 0 && !(opt_.effects & effect::rolling_resistance))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_friction is ", m.rolling_friction,
+             " but SEDEM_EFFECT_ROLLING_RESISTANCE is off");
     if (dt_explicit_ > 0 && p_.size() > 0) {
-        const double c = (opt_.effects & effect::rotation) ? 3.0 : 1.0;
-        const double k = std::max(stiffness_bound(), std::max(m.normal_stiffness, c * m.shear_stiffness));
+        const double k = std::max(stiffness_bound(), material_stiffness(m, std::max(m.rolling_friction, rolling_friction_max())));
         const double lim = limit_for(mass_min(), k);
         if (dt_explicit_ > lim)
             fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "material would make the explicit time step ", dt_explicit_,
@@ -93,6 +102,23 @@ int Simulation::add_body(double friction) {
     b.friction = friction;
     bodies_.push_back(b);
     return static_cast<int>(bodies_.size()) - 1;
+}
+
+void Simulation::set_body_rolling_friction(int b, double mu_r) {
+    body(b);  // validates the id
+    if (!finite(mu_r) || mu_r < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "body rolling friction must be finite and >= 0, got ", mu_r);
+    if (mu_r > 0 && !(opt_.effects & effect::rolling_resistance))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "body rolling friction is ", mu_r, " but SEDEM_EFFECT_ROLLING_RESISTANCE is off");
+    if (dt_explicit_ > 0 && p_.size() > 0) {
+        double k = 0.0;
+        for (const auto &m : materials_) k = std::max(k, material_stiffness(m, std::max(mu_r, rolling_friction_max())));
+        const double lim = limit_for(mass_min(), k);
+        if (dt_explicit_ > lim)
+            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "rolling friction ", mu_r, " would make the explicit time step ",
+                 dt_explicit_, " s unstable: limit with it is ", lim, " s");
+    }
+    bodies_[b].rolling_friction = mu_r;
 }
 
 const Body &Simulation::body(int b) const {
@@ -165,10 +191,28 @@ double Simulation::mass_min() const {
     return m;
 }
 
+// The stiffness that bounds a material's contact frequencies: K_n, or the tangential spring at
+// the contact point of a rotating disc (inverse mass 3/m: 3 K_s), with rolling resistance plus the
+// rolling spring's mode, k_r / I_r = 1.5 mu_r^2 K_n / m against a wall (k_r = 2.25 K_n mu_r^2 r^2,
+// I_r = 1.5 m r^2), as 0.75 mu_r^2 K_n in the 2 k / m of limit_for.
+double Simulation::material_stiffness(const Material &m, double mu_r) const {
+    const bool rot = opt_.effects & effect::rotation;
+    const double roll = (opt_.effects & effect::rolling_resistance) ? 0.75 * mu_r * mu_r * m.normal_stiffness : 0.0;
+    return std::max(m.normal_stiffness, (rot ? 3.0 : 1.0) * m.shear_stiffness + roll);
+}
+
+// The largest rolling friction of any material or body (0 without rolling resistance).
+double Simulation::rolling_friction_max() const {
+    double mu_r = 0.0;
+    for (const auto &m : materials_) mu_r = std::max(mu_r, m.rolling_friction);
+    for (const auto &b : bodies_) mu_r = std::max(mu_r, b.rolling_friction);
+    return mu_r;
+}
+
 double Simulation::stiffness_bound() const {
-    const double c = (opt_.effects & effect::rotation) ? 3.0 : 1.0;
+    const double mu_r = rolling_friction_max();
     double k = 0.0;
-    for (const auto &m : materials_) k = std::max(k, std::max(m.normal_stiffness, c * m.shear_stiffness));
+    for (const auto &m : materials_) k = std::max(k, material_stiffness(m, mu_r));
     return k;
 }
 
@@ -285,14 +329,25 @@ void Simulation::snapshot_history() {
     if (!lists_valid_) return;  // already taken (or there are no lists yet)
     hist_pairs_.clear();
     hist_walls_.clear();
-    for (std::size_t k = 0; k < pairs_.size(); ++k)
-        if (pairs_.xs[k] != 0.0) {
+    const std::size_t hn = pairs_.history_size;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        PairHistory e{0, 0, {}};
+        bool live = false;
+        for (std::size_t c = 0; c < hn; ++c) live |= (e.h[c] = pairs_.history(k, c)) != 0.0;
+        if (live) {
             const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
-            hist_pairs_.push_back({std::min(a, b), std::max(a, b), pairs_.xs[k]});
+            e.a = std::min(a, b);
+            e.b = std::max(a, b);
+            hist_pairs_.push_back(e);
         }
+    }
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
         for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
-            if (walls_.side[w] != 0) hist_walls_.push_back({p_.id[i], walls_.segment[w], walls_.xs[w], static_cast<std::int8_t>(walls_.side[w])});
+            if (walls_.side[w] != 0) {
+                WallHistory e{p_.id[i], walls_.segment[w], {}, static_cast<std::int8_t>(walls_.side[w])};
+                for (std::size_t c = 0; c < hn; ++c) e.h[c] = walls_.history(w, c);
+                hist_walls_.push_back(e);
+            }
     std::sort(hist_pairs_.begin(), hist_pairs_.end());
     std::sort(hist_walls_.begin(), hist_walls_.end());
     lists_valid_ = false;
@@ -306,13 +361,13 @@ void Simulation::rebuild() {
     //    disc ids in snapshot_history, and is found by a binary search. Both give the same lists.
     const bool by_row = lists_valid_;
     std::vector<std::uint32_t> old_start, old_j, old_wstart, old_wseg;
-    std::vector<double> old_xs, old_wxs;
+    std::vector<double> old_hist, old_whist;
     std::vector<std::int32_t> old_wside;
     std::vector<std::uint32_t> origin;  // by_row: the old row of each row
     if (by_row) {
-        old_start.swap(pairs_.start); old_j.swap(pairs_.j); old_xs.swap(pairs_.xs);
+        old_start.swap(pairs_.start); old_j.swap(pairs_.j); old_hist.swap(pairs_.hist);
         old_wstart.swap(walls_.start); old_wseg.swap(walls_.segment);
-        old_wxs.swap(walls_.xs); old_wside.swap(walls_.side);
+        old_whist.swap(walls_.hist); old_wside.swap(walls_.side);
         hist_pairs_.clear();
         hist_walls_.clear();
         lists_valid_ = false;
@@ -469,7 +524,8 @@ void Simulation::rebuild() {
     pairs_.i.resize(npairs);
     pairs_.j.resize(npairs);
     pairs_.start.assign(count.begin(), count.end());
-    pairs_.xs.assign(npairs, 0.0);
+    const std::size_t hn = pairs_.history_size;
+    pairs_.hist.assign(npairs * hn, 0.0);
 #pragma omp parallel for num_threads(scan_team) schedule(static)
     for (std::int64_t tt = 0; tt < scan_team; ++tt) {
         const std::size_t t = static_cast<std::size_t>(tt);
@@ -525,7 +581,7 @@ void Simulation::rebuild() {
                 for (std::uint32_t sgi : live) emit(sgi);
                 return;
             }
-            auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallHistory{p_.id[i], 0, 0.0, 0});
+            auto it = std::lower_bound(old_walls.begin(), old_walls.end(), WallHistory{p_.id[i], 0, {}, 0});
             for (; it != old_walls.end() && it->id == p_.id[i]; ++it)
                 if (!in_range(i, it->seg)) emit(it->seg);
         };
@@ -550,7 +606,7 @@ void Simulation::rebuild() {
         for (std::size_t t = 0; t < wfound.size(); ++t)
             std::copy(wfound[t].begin(), wfound[t].end(), walls_.segment.begin() + walls_.start[wrange[t]]);
     }
-    walls_.xs.assign(walls_.segment.size(), 0.0);
+    walls_.hist.assign(walls_.segment.size() * hn, 0.0);
     walls_.side.assign(walls_.segment.size(), 0);
     walls_.row.resize(walls_.segment.size());
     for (std::size_t i = 0; i + 1 < walls_.start.size(); ++i)
@@ -659,7 +715,7 @@ void Simulation::rebuild() {
                 const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
                 for (std::uint32_t e = old_start[lo]; e < old_start[lo + 1]; ++e)
                     if (old_j[e] == hi) {
-                        pairs_.xs[k] = old_xs[e];
+                        for (std::size_t c = 0; c < hn; ++c) pairs_.history(k, c) = old_hist[c * old_j.size() + e];
                         break;
                     }
             }
@@ -671,7 +727,7 @@ void Simulation::rebuild() {
             for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w)
                 for (std::uint32_t e = old_wstart[o]; e < old_wstart[o + 1]; ++e)
                     if (old_wseg[e] == walls_.segment[w] && old_wside[e] != 0) {
-                        walls_.xs[w] = old_wxs[e];
+                        for (std::size_t c = 0; c < hn; ++c) walls_.history(w, c) = old_whist[c * old_wseg.size() + e];
                         walls_.side[w] = old_wside[e];
                         break;
                     }
@@ -680,17 +736,18 @@ void Simulation::rebuild() {
     if (!old_pairs.empty())
         for (std::size_t k = 0; k < npairs; ++k) {
             const std::uint64_t a = p_.id[pairs_.i[k]], b = p_.id[pairs_.j[k]];
-            const PairHistory key{std::min(a, b), std::max(a, b), 0.0};
+            const PairHistory key{std::min(a, b), std::max(a, b), {}};
             auto it = std::lower_bound(old_pairs.begin(), old_pairs.end(), key);
-            if (it != old_pairs.end() && it->a == key.a && it->b == key.b) pairs_.xs[k] = it->xs;
+            if (it != old_pairs.end() && it->a == key.a && it->b == key.b)
+                for (std::size_t c = 0; c < hn; ++c) pairs_.history(k, c) = it->h[c];
         }
     if (!old_walls.empty())
         for (std::size_t i = 0; i < n; ++i)
             for (std::uint32_t w = walls_.start[i]; w < walls_.start[i + 1]; ++w) {
-                const WallHistory key{p_.id[i], walls_.segment[w], 0.0, 0};
+                const WallHistory key{p_.id[i], walls_.segment[w], {}, 0};
                 auto it = std::lower_bound(old_walls.begin(), old_walls.end(), key);
                 if (it != old_walls.end() && it->id == key.id && it->seg == key.seg) {
-                    walls_.xs[w] = it->xs;
+                    for (std::size_t c = 0; c < hn; ++c) walls_.history(w, c) = it->h[c];
                     walls_.side[w] = it->side;
                 }
             }
@@ -730,8 +787,8 @@ void Simulation::save_checkpoint(Checkpoint &c) const {
         c.p.x = p_.x; c.p.y = p_.y; c.p.vx = p_.vx; c.p.vy = p_.vy; c.p.fx = p_.fx; c.p.fy = p_.fy;
         if (p_.rotation) { c.p.angle = p_.angle; c.p.omega = p_.omega; c.p.torque = p_.torque; }
         if (p_.energy) c.p.dissipated = p_.dissipated;
-        c.pairs.xs = pairs_.xs;
-        c.walls.xs = walls_.xs; c.walls.side = walls_.side;
+        c.pairs.hist = pairs_.hist;
+        c.walls.hist = walls_.hist; c.walls.side = walls_.side;
     } else {
         c.p = p_; c.pairs = pairs_; c.walls = walls_;
         c.hist_pairs = hist_pairs_; c.hist_walls = hist_walls_;
@@ -1022,7 +1079,8 @@ Diagnostics Simulation::diagnostics() const {
             if (dd >= R) continue;
             const ContactParams &cp = table_(p_.material[i], p_.material[j]);
             ++d.contacts;
-            d.elastic += normal_spring::energy(cp.kn, R - dd) + tangential_spring::energy(cp.ks, cp.ks * pairs_.xs[k]);
+            d.elastic += elastic_energy_(cp, cp.mu_r, dd > 0 ? p_.radius[i] * p_.radius[j] / dd : 0.0, R - dd,
+                                         pairs_.hist.data() + k, pairs_.size());
             d.max_overlap_ratio = std::max(d.max_overlap_ratio, (R - dd) / std::min(p_.radius[i], p_.radius[j]));
         }
         for (std::size_t i = 0; i < n; ++i)
@@ -1031,7 +1089,8 @@ Diagnostics Simulation::diagnostics() const {
                 if (!wall_geometry(segments_, walls_.segment[w], p_.x[i], p_.y[i], p_.radius[i], walls_.side[w], g)) continue;
                 const ContactParams &cp = table_(p_.material[i], p_.material[i]);
                 ++d.boundary_contacts;
-                d.elastic += normal_spring::energy(cp.kn, g.overlap) + tangential_spring::energy(cp.ks, cp.ks * walls_.xs[w]);
+                d.elastic += elastic_energy_(cp, bodies_[segments_.body[walls_.segment[w]]].rolling_friction, p_.radius[i],
+                                             g.overlap, walls_.hist.data() + w, walls_.size());
                 d.max_overlap_ratio = std::max(d.max_overlap_ratio, g.overlap / p_.radius[i]);
             }
     }

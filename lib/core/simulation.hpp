@@ -11,6 +11,7 @@
 #include "core/contacts.hpp"
 #include "core/particles.hpp"
 #include "physics/effects.hpp"
+#include "physics/contact_law.hpp"
 #include "physics/materials.hpp"
 
 namespace sedem {
@@ -59,6 +60,8 @@ public:
 
     // Boundaries
     int add_body(double friction);
+    // Rolling friction mu_r (>= 0) of a body against discs; needs rolling resistance if > 0.
+    void set_body_rolling_friction(int body, double mu_r);
     int add_polyline(int body, const double *xy, std::size_t n_points, bool closed);
     // Fixed elements: n discs of the given radii (m, > 0) centred at xy (m, the body's current
     // position) that move rigidly with the body, as zero-length segments of that capsule radius.
@@ -118,7 +121,9 @@ private:
     // rebuild directly, to check that they give the same lists.
     friend struct RebuildProbe;
     double mass_min() const;
-    double stiffness_bound() const;  // max(K_n, c K_s) over materials, c = 3 with rotation
+    double stiffness_bound() const;  // the largest material_stiffness
+    double material_stiffness(const Material &m, double mu_r) const;
+    double rolling_friction_max() const;
     double limit_for(double m_min, double k) const;
     void run(std::uint64_t n, double dt);
     void run_unguarded(std::uint64_t n, double dt);
@@ -166,8 +171,9 @@ private:
     double dissipated_removed_ = 0.0;  // dissipation of discs no longer present
     bool lists_valid_ = false, forces_valid_ = false;
     // Live contact history keyed by disc ids, taken when the lists stop matching the rows.
-    struct PairHistory { std::uint64_t a, b; double xs; bool operator<(const PairHistory &o) const { return a < o.a || (a == o.a && b < o.b); } };
-    struct WallHistory { std::uint64_t id; std::uint32_t seg; double xs; std::int8_t side; bool operator<(const WallHistory &o) const { return id < o.id || (id == o.id && seg < o.seg); } };
+    using ContactHistory = std::array<double, max_contact_history>;  // one contact's, first history_size used
+    struct PairHistory { std::uint64_t a, b; ContactHistory h; bool operator<(const PairHistory &o) const { return a < o.a || (a == o.a && b < o.b); } };
+    struct WallHistory { std::uint64_t id; std::uint32_t seg; ContactHistory h; std::int8_t side; bool operator<(const WallHistory &o) const { return id < o.id || (id == o.id && seg < o.seg); } };
     std::vector<PairHistory> hist_pairs_;
     std::vector<WallHistory> hist_walls_;
     Instability instability_;
@@ -179,11 +185,17 @@ public:
     using StepFn = void (*)(Simulation &, std::uint64_t, double);
     using ForceFn = void (*)(Simulation &);
 
+    // A touching contact's elastic energy (J/m) from its parameters, overlap (m) and history.
+    // (parameters, rolling friction, rolling radius (m), overlap (m), history, its slot stride)
+    using EnergyFn = double (*)(const ContactParams &, double, double, double, const double *, std::size_t);
+
 private:
     StepFn step_fn_;
     ForceFn force_fn_;
+    EnergyFn elastic_energy_;
     static const std::array<StepFn, 1u << effect::count> step_table_;
     static const std::array<ForceFn, 1u << effect::count> force_table_;
+    static const std::array<EnergyFn, 1u << effect::count> elastic_energy_table_;
 };
 
 }  // namespace sedem

@@ -44,10 +44,8 @@
 #include "boundaries/wall_contact.hpp"
 #include "core/fp_mode.hpp"
 #include "core/simulation.hpp"
-#include "physics/normal_dashpot.hpp"
-#include "physics/normal_spring.hpp"
+#include "physics/contact_law.hpp"
 #include "physics/rotation.hpp"
-#include "physics/tangential_spring.hpp"
 #include "physics/viscous_damping.hpp"
 
 namespace sedem {
@@ -120,6 +118,8 @@ struct PassSync {
 
 template <std::uint32_t Mask> struct Simulation::Stepper {
     using E = Effects<Mask>;
+    using Law = ContactLaw<E>;
+    static_assert(Law::history_size == contact_history_size(Mask), "contact_history_size disagrees with the law");
     using PassSync = stepper_detail::PassSync;
     using vec2 = stepper_detail::vec2;
 
@@ -155,7 +155,10 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double *__restrict omega = p.omega.data();
         const std::int32_t *__restrict mat = p.material.data();
         const std::uint32_t *__restrict pi = pl.i.data(), *__restrict pj = pl.j.data();
-        double *__restrict xs = pl.xs.data();
+        const double *__restrict rim_coef = s.table_.rim_coef.data();
+        const double one_rim = rim_coef[0];
+        double *__restrict hist = pl.hist.data();
+        const std::size_t nhist = pl.size();  // the stride of its slots
         double *__restrict pf = out.f, *__restrict pti = out.ti, *__restrict ptj = out.tj, *__restrict pdiss = out.diss;
         const ContactParams *table = s.table_.pair.data();
         const int nmat = s.table_.n;
@@ -180,16 +183,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 const ContactParams &cp = table[mat[i] * nmat + mat[j]];
                 kn = cp.kn; ks = cp.ks; mu = cp.mu; zeta = cp.zeta; inv_ks = cp.inv_ks;
             }
-            double fn = touch ? normal_spring::force(kn, delta) : 0.0;
             const double dvx = vx[j] - vx[i], dvy = vy[j] - vy[i];
-            double diss = 0.0;
+            double vn = 0.0;
             if constexpr (E::dashpot) {
                 const double pvx = mul_add(h, mul_add(f_x[j], im[j], -f_x[i] * im[i]), dvx);
                 const double pvy = mul_add(h, mul_add(f_y[j], im[j], -f_y[i] * im[i]), dvy);
-                const double vn = mul_add(pvx, nx, pvy * ny);
-                const double c = normal_dashpot::coefficient(zeta, kn, 1.0 / (im[i] + im[j]));
-                fn += touch ? normal_dashpot::force(c, vn) : 0.0;
-                if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
+                vn = mul_add(pvx, nx, pvy * ny);
             }
             const double tx = -ny, ty = nx;
             double vt = mul_add(dvx, tx, dvy * ty);
@@ -198,15 +197,30 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 rotation::lever_arms(rad[i], rad[j], delta, ai, aj);
                 vt -= omega[i] * ai + omega[j] * aj;
             }
-            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp).
-            double ft, slip_work = 0.0;
-            xs[k] = tangential_spring::update<E::energy>(xs[k], vt * dt_incr, ks, inv_ks, mu * (fn > 0.0 ? fn : 0.0), touch,
-                                                         ft, slip_work);
-            if constexpr (E::energy) diss += slip_work;
+            typename Law::Rolling rl{};
+            if constexpr (E::rolling) {
+                double mu_r = one.mu_r, eta_r = one.eta_r, root_kn = one.root_kn;
+                if constexpr (!OneMaterial) {
+                    const ContactParams &cp = table[mat[i] * nmat + mat[j]];
+                    mu_r = cp.mu_r; eta_r = cp.eta_r; root_kn = cp.root_kn;
+                }
+                // The rolling radius and inertia as physics/rolling_resistance.hpp defines them for
+                // a pair, from what the loop holds (no division or root of their own).
+                double ci = one_rim, cj = one_rim;
+                if constexpr (!OneMaterial) { ci = rim_coef[mat[i]]; cj = rim_coef[mat[j]]; }
+                const double ri = rad[i] * rad[i] * ci, rj = rad[j] * rad[j] * cj;
+                rl = {omega[i] - omega[j], rad[i] * rad[j] * inv, (ri < rj ? ri : rj) * rolling_resistance::half_root,
+                      mu_r, eta_r, root_kn};
+            }
+            double fn, ft, diss, mr = 0.0;
+            Law::evaluate(touch, delta, vn, vt * dt_incr, kn, ks, inv_ks, mu, zeta,
+                          E::dashpot ? 1.0 / (im[i] + im[j]) : 0.0, dt_incr, hist + k, nhist, fn, ft, diss,
+                          rl, &mr);
             const std::size_t m = k - k0;  // the pair's place in the scratch
             pf[2 * m] = mul_add(ft, tx, -fn * nx);
             pf[2 * m + 1] = mul_add(ft, ty, -fn * ny);
-            if constexpr (E::rotation) { pti[m] = ai * ft; ptj[m] = aj * ft; }
+            if constexpr (E::rolling) { pti[m] = mul_add(ai, ft, mr); ptj[m] = mul_add(aj, ft, -mr); }
+            else if constexpr (E::rotation) { pti[m] = ai * ft; ptj[m] = aj * ft; }
             if constexpr (E::energy) pdiss[m] = diss;
         }
     }
@@ -238,6 +252,8 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const double *__restrict rad = p.radius.data(), *__restrict im = p.inv_mass.data();
         const double *__restrict mass = p.mass.data(), *__restrict omega = p.omega.data();
         const std::int32_t *__restrict mat = p.material.data();
+        const double *__restrict rim_coef = s.table_.rim_coef.data();
+        const double one_rim = rim_coef[0];
         const double *__restrict sax = sg.ax.data(), *__restrict say = sg.ay.data();
         const double *__restrict sbx = sg.bx.data(), *__restrict sby = sg.by.data();
         const double *__restrict shas_prev = sg.has_prev.data(), *__restrict shas_next = sg.has_next.data();
@@ -246,10 +262,12 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict spred = sg.pred.data();
         const std::int32_t *__restrict sbody = sg.body.data();
         const BodyArrays &ba = s.body_arrays_;
-        const double *__restrict bfric = ba.friction.data(), *__restrict bvx = ba.vx.data(), *__restrict bvy = ba.vy.data();
+        const double *__restrict bfric = ba.friction.data(), *__restrict brfric = ba.rolling_friction.data();
+        const double *__restrict bvx = ba.vx.data(), *__restrict bvy = ba.vy.data();
         const double *__restrict bomega = ba.omega.data(), *__restrict bpx = ba.pivot_x.data(), *__restrict bpy = ba.pivot_y.data();
         const std::uint32_t *__restrict wrow = wl.row.data(), *__restrict wseg = wl.segment.data();
-        double *__restrict wxs = wl.xs.data();
+        double *__restrict whist = wl.hist.data();
+        const std::size_t nwhist = wl.size();
         std::int32_t *__restrict wside = wl.side.data();
         double *__restrict pf = out.f, *__restrict pt = out.t, *__restrict pdiss = out.diss;
         const ContactParams *table = s.table_.pair.data();
@@ -280,30 +298,37 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                 wvy = bvy[b] + bomega[b] * (cx - bpx[b]);
             }
             const double dvx = vx[i] - wvx, dvy = vy[i] - wvy;
-            double fn = touch ? normal_spring::force(kn, overlap) : 0.0;
-            double diss = 0.0;
+            double vn = 0.0;
             if constexpr (E::dashpot) {
                 // Predicted end-of-step velocity for the velocity-dependent forces (see top).
                 const double pvx = mul_add(h * f_x[i], im[i], vx[i]), pvy = mul_add(h * f_y[i], im[i], vy[i]);
-                const double vn = mul_add(pvx - wvx, nx, (pvy - wvy) * ny);
-                const double c = normal_dashpot::coefficient(zeta, kn, mass[i]);
-                fn += touch ? normal_dashpot::force(c, vn) : 0.0;
-                if constexpr (E::energy) diss += touch ? c * vn * vn * dt_incr : 0.0;
+                vn = mul_add(pvx - wvx, nx, (pvy - wvy) * ny);
             }
             const double tx = -ny, ty = nx;
             double vt = mul_add(dvx, tx, dvy * ty);
             if constexpr (E::rotation) vt -= arm * omega[i];
-            // The Coulomb-capped tangential spring (physics/tangential_spring.hpp); the wall's
-            // friction is its body's.
-            double ft, slip_work = 0.0;
-            wxs[w] = tangential_spring::update<E::energy>(wxs[w], vt * dt_incr, ks, inv_ks, bfric[b] * (fn > 0.0 ? fn : 0.0),
-                                                          touch, ft, slip_work);
-            if constexpr (E::energy) diss += slip_work;
+            // The wall is the contact's a, the disc its b; the wall's friction and rolling friction
+            // are its body's, its rotation rate its body's (0 when bodies do not move).
+            typename Law::Rolling rl{};
+            if constexpr (E::rolling) {
+                double eta_r = one.eta_r, root_kn = one.root_kn;
+                if constexpr (!OneMaterial) {
+                    const ContactParams &cp = table[static_cast<std::ptrdiff_t>(mat[i]) * nmat + mat[i]];
+                    eta_r = cp.eta_r; root_kn = cp.root_kn;
+                }
+                const double wa = E::motion ? bomega[b] : 0.0;
+                const double ci = OneMaterial ? one_rim : rim_coef[mat[i]];
+                rl = {wa - omega[i], rad[i], rad[i] * rad[i] * ci, brfric[b], eta_r, root_kn};
+            }
+            double fn, ft, diss, mr = 0.0;
+            Law::evaluate(touch, overlap, vn, vt * dt_incr, kn, ks, inv_ks, bfric[b], zeta, E::dashpot ? mass[i] : 0.0,
+                          dt_incr, whist + w, nwhist, fn, ft, diss, rl, &mr);
             wside[w] = static_cast<std::int32_t>(touch ? side : 0.0);
             const std::size_t m = w - w0;
             pf[2 * m] = mul_add(fn, nx, -ft * tx);
             pf[2 * m + 1] = mul_add(fn, ny, -ft * ty);
-            if constexpr (E::rotation) pt[m] = arm * ft;
+            if constexpr (E::rolling) pt[m] = mul_add(arm, ft, -mr);
+            else if constexpr (E::rotation) pt[m] = arm * ft;
             if constexpr (E::energy) pdiss[m] = diss;
         }
     }
@@ -722,10 +747,15 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
     }
 };
 
-// A combination's two entry points (simulation.hpp); explicitly instantiated per combination.
+// A combination's two entry points (simulation.hpp); explicitly instantiated per combination. A
+// combination that cannot run (effect::valid) gets empty ones, which the table never lists.
 template <std::uint32_t Mask> void Simulation::step_with(Simulation &s, std::uint64_t nsteps, double dt) {
-    Stepper<Mask>::run(s, nsteps, dt);
+    if constexpr (effect::valid(Mask)) Stepper<Mask>::run(s, nsteps, dt);
+    else (void)s, (void)nsteps, (void)dt;
 }
-template <std::uint32_t Mask> void Simulation::forces_with(Simulation &s) { Stepper<Mask>::forces(s); }
+template <std::uint32_t Mask> void Simulation::forces_with(Simulation &s) {
+    if constexpr (effect::valid(Mask)) Stepper<Mask>::forces(s);
+    else (void)s;
+}
 
 }  // namespace sedem

@@ -56,10 +56,10 @@ double kinetic(const ParticleStore &p) {
     return e;
 }
 
-SimulationOptions sim_options(const BiaxialOptions &o, double extent, bool rotation, bool dashpot) {
+SimulationOptions sim_options(const BiaxialOptions &o, double extent, bool rotation, bool dashpot, bool rolling) {
     SimulationOptions so;
     so.effects = effect::body_motion | (rotation ? effect::rotation : 0u) | (o.viscous_damping > 0 ? effect::viscous_damping : 0u) |
-                 (dashpot ? effect::normal_dashpot : 0u);
+                 (dashpot ? effect::normal_dashpot : 0u) | (rolling ? effect::rolling_resistance : 0u);
     so.threads = o.threads;
     so.domain_min[0] = so.domain_min[1] = -extent;
     so.domain_max[0] = so.domain_max[1] = 2.0 * extent;
@@ -220,7 +220,8 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
     // one's end (ascending pressures make each a short step).
     Material slick = o.material;
     slick.friction = o.compaction_friction;
-    Simulation prep(sim_options(o, extent, false, o.material.normal_damping_ratio > 0));
+    slick.rolling_friction = 0.0;  // compaction runs without rotation
+    Simulation prep(sim_options(o, extent, false, o.material.normal_damping_ratio > 0, false));
     const int mat0 = prep.add_material(slick);
     add_walls(prep, box0);
     {
@@ -281,7 +282,8 @@ BiaxialResult measure_biaxial(const BiaxialOptions &o) {
         t.steps += prep.step_count() - prep_steps;
 
         // Stage 3: the same discs with the material's friction.
-        Simulation sim(sim_options(o, extent, o.rotation, o.material.normal_damping_ratio > 0));
+        Simulation sim(sim_options(o, extent, o.rotation, o.material.normal_damping_ratio > 0,
+                                   o.material.rolling_friction > 0));
         const int mat = sim.add_material(o.material);
         const Box bc = box_of(prep);
         add_walls(sim, bc);

@@ -65,6 +65,8 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
         mm.shear_stiffness = m.shear_stiffness;
         mm.friction = m.friction;
         mm.normal_damping_ratio = m.normal_damping_ratio;
+        mm.rolling_friction = m.rolling_friction;
+        mm.rolling_damping_ratio = m.rolling_damping_ratio;
         const int id = sim_->add_material(mm);
         if (m.name == sp.supply.material) supply_material = id;
     }
@@ -73,6 +75,7 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
 
     for (const auto &b : sp.bodies) {
         const int id = sim_->add_body(b.friction);
+        if (b.rolling_friction > 0) sim_->set_body_rolling_friction(id, b.rolling_friction);
         body_ids_.push_back(id);
         body_names_.push_back(b.name);
         for (std::size_t k = 0; k < b.polylines.size(); ++k) {

@@ -35,6 +35,9 @@ ReposeOptions repose_options_from_scene(const scene::SceneSpec &spec) {
     o.material.friction = m->friction;
     const bool dashpot = std::find(spec.effects.begin(), spec.effects.end(), "normal_dashpot") != spec.effects.end();
     o.material.normal_damping_ratio = dashpot ? m->normal_damping_ratio : 0.0;
+    const bool rolling = std::find(spec.effects.begin(), spec.effects.end(), "rolling_resistance") != spec.effects.end();
+    o.material.rolling_friction = rolling ? m->rolling_friction : 0.0;
+    o.material.rolling_damping_ratio = m->rolling_damping_ratio;
     o.radius = radius_sampler(spec.supply.radius);
     o.rotation = std::find(spec.effects.begin(), spec.effects.end(), "rotation") != spec.effects.end();
     const bool viscous = std::find(spec.effects.begin(), spec.effects.end(), "viscous_damping") != spec.effects.end();
@@ -91,8 +94,11 @@ ReposeResult measure_repose(const ReposeOptions &opt) {
     const double top_max = tooth + height_max + drop_gap + batch_rows * (2.0 * rmax + 0.2 * rmin) + 10.0 * rmax;
 
     SimulationOptions so;
+    // A material with rolling friction brings rolling resistance (which the simulator refuses
+    // without rotation, saying so).
     so.effects = (opt.rotation ? effect::rotation : 0u) | (opt.viscous_damping > 0 ? effect::viscous_damping : 0u) |
-                 (opt.material.normal_damping_ratio > 0 ? effect::normal_dashpot : 0u);
+                 (opt.material.normal_damping_ratio > 0 ? effect::normal_dashpot : 0u) |
+                 (opt.material.rolling_friction > 0 ? effect::rolling_resistance : 0u);
     so.threads = opt.threads;
     so.domain_min[0] = -4.0 * rmax;
     so.domain_min[1] = -4.0 * rmax;
@@ -105,6 +111,7 @@ ReposeResult measure_repose(const ReposeOptions &opt) {
     Simulation sim(so);  // validates the options
     const int mat = sim.add_material(opt.material);  // validates the material
     const int body = sim.add_body(opt.material.friction);
+    if (opt.material.rolling_friction > 0) sim.set_body_rolling_friction(body, opt.material.rolling_friction);
     {
         std::vector<double> xy = {0.0, top_max - rmax, 0.0, 0.0};
         if (tooth > 0) {

@@ -129,6 +129,9 @@ class Checker {
                                join(names), ")");
             }
             if (!seen.insert(e).second) return fail_at(path, "effect '", e, "' is listed twice");
+            if (e == "rolling_resistance" && !has_effect("rotation"))
+                return fail_at(path, "rolling_resistance needs the rotation effect (discs that cannot turn have nothing "
+                                     "to resist rolling; effects: [", join(s_.effects), "])");
         }
         if (s_.viscous_damping > 0 && !has_effect("viscous_damping"))
             return fail_at("viscous_damping", "is ", s_.viscous_damping,
@@ -148,8 +151,15 @@ class Checker {
             if (need_positive(p + "density", m.density) || need_positive(p + "normal_stiffness", m.normal_stiffness) ||
                 need_non_negative(p + "shear_stiffness", m.shear_stiffness) ||
                 need_non_negative(p + "friction", m.friction) ||
-                need_non_negative(p + "normal_damping_ratio", m.normal_damping_ratio))
+                need_non_negative(p + "normal_damping_ratio", m.normal_damping_ratio) ||
+                need_non_negative(p + "rolling_friction", m.rolling_friction) ||
+                need_non_negative(p + "rolling_damping_ratio", m.rolling_damping_ratio))
                 return true;
+            if (m.rolling_damping_ratio >= 1)
+                return fail_at(p + "rolling_damping_ratio", "must be < 1 (got ", m.rolling_damping_ratio, ")");
+            if (m.rolling_friction > 0 && !has_effect("rolling_resistance"))
+                return fail_at(p + "rolling_friction", "is ", m.rolling_friction,
+                               " but the rolling_resistance effect is not in 'effects'");
             if (m.normal_damping_ratio >= 1)
                 return fail_at(p + "normal_damping_ratio", "must be < 1 (got ", m.normal_damping_ratio, ")");
             if (m.normal_damping_ratio > 0 && !has_effect("normal_dashpot"))
@@ -167,8 +177,12 @@ class Checker {
             const std::string p = cat("bodies[", i, "].");
             if (b.name.empty()) return fail_at(p + "name", "must not be empty");
             if (!seen.insert(b.name).second) return fail_at(p + "name", "body '", b.name, "' is defined twice");
-            if (need_non_negative(p + "friction", b.friction) || need_non_negative(p + "element_radius_m", b.element_radius_m))
+            if (need_non_negative(p + "friction", b.friction) || need_non_negative(p + "rolling_friction", b.rolling_friction) ||
+                need_non_negative(p + "element_radius_m", b.element_radius_m))
                 return true;
+            if (b.rolling_friction > 0 && !has_effect("rolling_resistance"))
+                return fail_at(p + "rolling_friction", "is ", b.rolling_friction,
+                               " but the rolling_resistance effect is not in 'effects'");
             if (b.polylines.empty()) return fail_at(p + "polylines", "a body needs at least one polyline");
             if (!b.closed.empty() && b.closed.size() != b.polylines.size())
                 return fail_at(p + "polylines", "has ", b.polylines.size(), " polylines but ", b.closed.size(),
@@ -402,10 +416,11 @@ void validate_scene(const SceneSpec &spec) {
 
 const std::vector<std::string> &effect_names() {
     static const std::vector<std::string> names{"rotation", "normal_dashpot", "viscous_damping", "body_motion",
-                                                "energy_tracking"};
+                                                "energy_tracking", "rolling_resistance"};
     static_assert(effect::rotation == 1u << 0 && effect::normal_dashpot == 1u << 1 &&
                       effect::viscous_damping == 1u << 2 && effect::body_motion == 1u << 3 &&
-                      effect::energy_tracking == 1u << 4 && effect::count == 5,
+                      effect::energy_tracking == 1u << 4 && effect::rolling_resistance == 1u << 5 &&
+                      effect::count == 6,
                   "effect_names() must list the effects in bit order");
     return names;
 }

@@ -16,11 +16,14 @@ struct MaterialSpec {
     double shear_stiffness = 2.0 / 7.0 * 1e10;
     double friction = 0.5;
     double normal_damping_ratio = 0.0;
+    double rolling_friction = 0.0;            // mu_r, with the rolling_resistance effect
+    double rolling_damping_ratio = 0.3;       // eta_r
 };
 
 struct BodySpec {
     std::string name;                         // e.g. "footwall", "hanging_wall", "left_wall"
     double friction = 0.5;                    // 0 = frictionless base
+    double rolling_friction = 0.0;            // mu_r against discs, with the rolling_resistance effect
     // Polylines in the body's initial position (m): x to the right, z up.
     std::vector<std::vector<std::array<double, 2>>> polylines;
     std::vector<bool> closed;                 // one flag per polyline
@@ -113,7 +116,8 @@ struct SceneSpec {
     std::array<double, 2> gravity{0.0, -9.81};                           // m/s^2
     double viscous_damping = 0.0;             // kg/s per metre
     double neighbour_skin_m = 0.0;            // Verlet skin (m); 0 = automatic (sedem_options)
-    // "rotation", "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking" (stepper
+    // "rotation", "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking",
+    // "rolling_resistance" (stepper
     // effects) and "strain_tracking" (the run keeps the state of strain_window_ka before every
     // output to write incremental strain; off: no state kept, no strain written) and
     // "cumulative_strain" (every disc's finite strain since it settled, composed from increments

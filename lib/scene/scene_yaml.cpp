@@ -307,7 +307,7 @@ class Parser {
     void materials(const Value &v, SceneSpec &s) {
         for (auto &e : sequence(v, "a sequence of materials")) {
             const Map m = open(e, {"name", "density", "normal_stiffness", "shear_stiffness", "friction",
-                                   "normal_damping_ratio"});
+                                   "normal_damping_ratio", "rolling_friction", "rolling_damping_ratio"});
             MaterialSpec mat;
             mat.name = text_of(required(m, "name"));
             if (auto x = m.get("density")) mat.density = number(*x);
@@ -315,16 +315,19 @@ class Parser {
             if (auto x = m.get("shear_stiffness")) mat.shear_stiffness = number(*x);
             if (auto x = m.get("friction")) mat.friction = number(*x);
             if (auto x = m.get("normal_damping_ratio")) mat.normal_damping_ratio = number(*x);
+            if (auto x = m.get("rolling_friction")) mat.rolling_friction = number(*x);
+            if (auto x = m.get("rolling_damping_ratio")) mat.rolling_damping_ratio = number(*x);
             s.materials.push_back(mat);
         }
     }
 
     void bodies(const Value &v, SceneSpec &s) {
         for (auto &e : sequence(v, "a sequence of bodies")) {
-            const Map m = open(e, {"name", "friction", "polylines", "element_radius_m"});
+            const Map m = open(e, {"name", "friction", "rolling_friction", "polylines", "element_radius_m"});
             BodySpec b;
             b.name = text_of(required(m, "name"));
             if (auto x = m.get("friction")) b.friction = number(*x);
+            if (auto x = m.get("rolling_friction")) b.rolling_friction = number(*x);
             if (auto x = m.get("element_radius_m")) b.element_radius_m = number(*x);
             const std::string lines_expected = "a sequence of polylines (each a sequence of [x, z] points)";
             for (auto &line : sequence(required(m, "polylines"), lines_expected)) {
@@ -553,7 +556,14 @@ std::string scene_to_yaml(const SceneSpec &s) {
         e << Key << "normal_stiffness" << Value << num(m.normal_stiffness);
         e << Key << "shear_stiffness" << Value << num(m.shear_stiffness);
         e << Key << "friction" << Value << num(m.friction);
-        e << Key << "normal_damping_ratio" << Value << num(m.normal_damping_ratio) << EndMap;
+        e << Key << "normal_damping_ratio" << Value << num(m.normal_damping_ratio);
+        // Written when they differ from the defaults, so a scene without rolling resistance
+        // reads back as its text did.
+        if (m.rolling_friction != MaterialSpec{}.rolling_friction)
+            e << Key << "rolling_friction" << Value << num(m.rolling_friction);
+        if (m.rolling_damping_ratio != MaterialSpec{}.rolling_damping_ratio)
+            e << Key << "rolling_damping_ratio" << Value << num(m.rolling_damping_ratio);
+        e << EndMap;
     }
     e << EndSeq;
 
@@ -562,6 +572,7 @@ std::string scene_to_yaml(const SceneSpec &s) {
         e << BeginMap << Key << "name" << Value;
         emit_name(e, b.name);
         e << Key << "friction" << Value << num(b.friction);
+        if (b.rolling_friction > 0) e << Key << "rolling_friction" << Value << num(b.rolling_friction);
         if (b.element_radius_m > 0) e << Key << "element_radius_m" << Value << num(b.element_radius_m);
         e << Key << "polylines" << Value << BeginSeq;
         for (std::size_t j = 0; j < b.polylines.size(); ++j) {

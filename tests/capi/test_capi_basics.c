@@ -379,6 +379,7 @@ static void test_null_handle_every_function(void **state) {
     ASSERT_NULL_HANDLE(sedem_add_material(NULL, &m, &i32), "sedem_add_material");
     ASSERT_NULL_HANDLE(sedem_get_material_count(NULL, &i32), "sedem_get_material_count");
     ASSERT_NULL_HANDLE(sedem_add_body(NULL, 0.5, &i32), "sedem_add_body");
+    ASSERT_NULL_HANDLE(sedem_set_body_rolling_friction(NULL, 0, 0.1), "sedem_set_body_rolling_friction");
     ASSERT_NULL_HANDLE(sedem_add_polyline(NULL, 0, xy, 2, 0, &i32), "sedem_add_polyline");
     ASSERT_NULL_HANDLE(sedem_set_body_motion(NULL, 0, vel, 0.0, pivot), "sedem_set_body_motion");
     ASSERT_NULL_HANDLE(sedem_get_body_count(NULL, &i32), "sedem_get_body_count");

@@ -18,6 +18,8 @@ static void test_material_init_defaults(void **state) {
     ASSERT_NEAR(m.shear_stiffness, 2.0 / 7.0 * 1e10, 1e-15, 0.0);
     ASSERT_DBL_EQ(m.friction, 0.5);
     ASSERT_DBL_EQ(m.normal_damping_ratio, 0.0);
+    ASSERT_DBL_EQ(m.rolling_friction, 0.0);
+    ASSERT_DBL_EQ(m.rolling_damping_ratio, 0.3);
 }
 
 static void test_add_material_ids_and_count(void **state) {
@@ -158,6 +160,79 @@ static void test_add_body_bad_friction_and_null(void **state) {
     }
     ASSERT_FAIL_UNCHANGED(sim, sedem_add_body(sim, 0.5, NULL), SEDEM_ERR_NULL_ARGUMENT, "sedem_add_body");
     ASSERT_FAIL_UNCHANGED(sim, sedem_get_body_count(sim, NULL), SEDEM_ERR_NULL_ARGUMENT, "sedem_get_body_count");
+}
+
+/* Rolling resistance: the effect needs rotation; the material's rolling fields are validated and
+ * need the effect; a caller built against 0.1 (struct without the rolling fields) gets their
+ * defaults, and a struct shorter than 0.1's is refused. */
+static void test_rolling_resistance_material_and_effect(void **state) {
+    (void)state;
+    sedem_options o;
+    sedem_options_init(&o);
+    o.effects = SEDEM_EFFECT_ROLLING_RESISTANCE;
+    sedem_sim *bad = (sedem_sim *)0x1;
+    ASSERT_FAIL(NULL, sedem_create(&o, &bad), SEDEM_ERR_INVALID_ARGUMENT, "needs SEDEM_EFFECT_ROTATION");
+    assert_null(bad);
+
+    sedem_sim *off = capi_create(SEDEM_EFFECT_ROTATION, 0.0, -9.81);
+    sedem_material m;
+    sedem_material_init(&m);
+    m.rolling_friction = 0.2;
+    expect_material_refused(off, m, "SEDEM_EFFECT_ROLLING_RESISTANCE is off");
+    sedem_destroy(off);
+
+    sedem_sim *sim = capi_create(SEDEM_EFFECT_ROTATION | SEDEM_EFFECT_ROLLING_RESISTANCE, 0.0, -9.81);
+    const double bad_mu[] = {-0.1, NAN, INFINITY};
+    for (size_t k = 0; k < sizeof bad_mu / sizeof bad_mu[0]; ++k) {
+        sedem_material_init(&m);
+        m.rolling_friction = bad_mu[k];
+        expect_material_refused(sim, m, "rolling_friction");
+    }
+    const double bad_eta[] = {-0.1, 1.0, NAN};
+    for (size_t k = 0; k < sizeof bad_eta / sizeof bad_eta[0]; ++k) {
+        sedem_material_init(&m);
+        m.rolling_damping_ratio = bad_eta[k];
+        expect_material_refused(sim, m, "rolling_damping_ratio");
+    }
+    sedem_material_init(&m);
+    m.rolling_friction = 0.2;
+    int32_t id = -1;
+    ASSERT_OK(sim, sedem_add_material(sim, &m, &id));
+    assert_int_equal(id, 0);
+    /* 0.1's struct: its size ends before rolling_friction; what follows is not read. */
+    sedem_material old;
+    memset(&old, 0xFF, sizeof old); /* NaN bit patterns where the new fields would be */
+    sedem_material_init(&old);
+    old.rolling_friction = NAN;
+    old.rolling_damping_ratio = NAN;
+    old.struct_size = offsetof(sedem_material, rolling_friction);
+    ASSERT_OK(sim, sedem_add_material(sim, &old, &id));
+    assert_int_equal(id, 1);
+    old.struct_size = offsetof(sedem_material, normal_damping_ratio);
+    ASSERT_FAIL_UNCHANGED(sim, sedem_add_material(sim, &old, &id), SEDEM_ERR_INVALID_ARGUMENT, "struct_size");
+    sedem_destroy(sim);
+}
+
+static void test_body_rolling_friction(void **state) {
+    (void)state;
+    sedem_sim *sim = capi_create(SEDEM_EFFECT_ROTATION | SEDEM_EFFECT_ROLLING_RESISTANCE, 0.0, -9.81);
+    int32_t body = -1;
+    ASSERT_OK(sim, sedem_add_body(sim, 0.5, &body));
+    ASSERT_OK(sim, sedem_set_body_rolling_friction(sim, body, 0.25));
+    ASSERT_OK(sim, sedem_set_body_rolling_friction(sim, body, 0.0));
+    const double bad[] = {-0.1, NAN, INFINITY};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k)
+        ASSERT_FAIL_UNCHANGED(sim, sedem_set_body_rolling_friction(sim, body, bad[k]), SEDEM_ERR_INVALID_ARGUMENT,
+                              "rolling friction");
+    ASSERT_FAIL_UNCHANGED(sim, sedem_set_body_rolling_friction(sim, body + 1, 0.1), SEDEM_ERR_UNKNOWN_ID, "body");
+    sedem_destroy(sim);
+
+    sedem_sim *off = capi_create(SEDEM_EFFECT_ROTATION, 0.0, -9.81);
+    ASSERT_OK(off, sedem_add_body(off, 0.5, &body));
+    ASSERT_OK(off, sedem_set_body_rolling_friction(off, body, 0.0)); /* 0 is what it has */
+    ASSERT_FAIL_UNCHANGED(off, sedem_set_body_rolling_friction(off, body, 0.1), SEDEM_ERR_INVALID_ARGUMENT,
+                          "SEDEM_EFFECT_ROLLING_RESISTANCE is off");
+    sedem_destroy(off);
 }
 
 /* ---- polylines and segments ------------------------------------------------------------------------ */
@@ -524,6 +599,8 @@ int capi_run_setup(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_material_init_defaults),
         cmocka_unit_test(test_add_material_ids_and_count),
+        cmocka_unit_test(test_rolling_resistance_material_and_effect),
+        cmocka_unit_test(test_body_rolling_friction),
         cmocka_unit_test_setup_teardown(test_add_material_bad_values, capi_setup_full, capi_teardown),
         cmocka_unit_test_setup_teardown(test_add_material_damping_needs_dashpot, capi_setup_default, capi_teardown),
         cmocka_unit_test_setup_teardown(test_add_material_null_pointers, capi_setup_full, capi_teardown),

@@ -73,3 +73,30 @@ TEST(Calibration, ExperimentMaterialHasThePapersBulkFriction) {
     std::printf("biaxial, 600 discs: bulk friction %.3f %.3f %.3f, mean %.3f\n", mu[0], mu[1], mu[2], mean(mu));
     EXPECT_NEAR(mean(mu), 0.70, 0.07 + 0.04);
 }
+
+// Rolling resistance makes rotating discs stand steeper: over three seeds of 800-disc heaps of the
+// experiment material made to rotate, mu_r 0 / 0.1 / 0.5 measured 18.5 / 24.7 / 31.4 deg (sd 3.0,
+// 1.7, 0.5; the angle saturates near 31 deg at this mu of 0.3). Each step must raise the mean by
+// more than 2 deg, a third of what it measured, and well beyond a three-seed mean's spread.
+TEST(Calibration, ReposeRisesWithRollingFriction) {
+    const scene::SceneSpec spec = scene::parse_scene_file(kScene);
+    ReposeOptions o = repose_options_from_scene(spec);
+    o.discs = 800;
+    o.threads = 1;
+    o.rotation = true;
+    std::vector<double> means;
+    for (const double mu_r : {0.0, 0.1, 0.5}) {
+        const auto a = over_seeds([&](std::uint64_t seed) {
+            ReposeOptions s = o;
+            s.seed = seed;
+            s.material.rolling_friction = mu_r;
+            const ReposeResult r = measure_repose(s);
+            EXPECT_TRUE(r.settled);
+            return r.angle_deg;
+        });
+        std::printf("rotating, mu_r %.1f: repose %.1f %.1f %.1f deg, mean %.2f\n", mu_r, a[0], a[1], a[2], mean(a));
+        means.push_back(mean(a));
+    }
+    EXPECT_GT(means[1], means[0] + 2.0);
+    EXPECT_GT(means[2], means[1] + 2.0);
+}

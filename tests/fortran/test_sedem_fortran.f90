@@ -144,6 +144,10 @@ contains
     call check(index(sim%last_error(), 'destroy it first') > 0, 'second create message')
     call check_status(sim%add_material(mat), SEDEM_OK, 'add_material')
     call check_status(sim%add_body(0.5_c_double, body), SEDEM_OK, 'add_body')
+    call check_status(sim%set_body_rolling_friction(body, 0.2_c_double), SEDEM_ERR_INVALID_ARGUMENT, &
+                      'rolling friction without the effect')
+    call check(index(sim%last_error(), 'ROLLING_RESISTANCE is off') > 0, 'rolling friction message')
+    call check_status(sim%set_body_rolling_friction(body, 0.0_c_double), SEDEM_OK, 'rolling friction 0')
     call check_status(sim%add_polyline(body, reshape([-50.0_c_double, 0.0_c_double, 50.0_c_double, 0.0_c_double], &
                                        [2, 2]), first), SEDEM_OK, 'add_polyline')
     call check_status(sim%get_segments(segs), SEDEM_OK, 'get_segments')

@@ -102,6 +102,36 @@ def test_rotation_fields_with_rotation():
         assert sim.get_field("angular_velocity")[0] == 0.0
 
 
+def test_rolling_resistance_holds_a_disc_on_a_slope():
+    """A disc on a slope of tan(theta) = 0.8 mu_r stays put with rolling resistance and rolls
+    away without it (docs/physics.md); the effect needs rotation and the coefficients need it."""
+    theta = np.arctan(0.8 * 0.2)
+    moved = {}
+    for mu_r in (0.0, 0.2):
+        with sedem.Simulation(effects=["rotation", "rolling_resistance", "normal_dashpot"],
+                              domain_min=(-100.0, -100.0), domain_max=(5000.0, 1000.0)) as sim:
+            mat = sim.add_material(normal_stiffness=1e9, shear_stiffness=1e9 * 2 / 7, friction=0.8,
+                                   normal_damping_ratio=0.7, rolling_friction=mu_r)
+            b = sim.add_body(0.8)
+            sim.set_body_rolling_friction(b, mu_r)
+            sim.add_polyline(b, [[0.0, 0.0], [4000.0 * np.cos(theta), 4000.0 * np.sin(theta)]])
+            s0 = 50.0
+            sim.add_discs([[s0 * np.cos(theta) - np.sin(theta), s0 * np.sin(theta) + np.cos(theta)]], 1.0, mat)
+            sim.advance(5.0)
+            moved[mu_r] = float(np.hypot(*(sim.positions[0] - [s0 * np.cos(theta) - np.sin(theta),
+                                                                s0 * np.sin(theta) + np.cos(theta)])))
+    assert moved[0.2] < 0.01
+    assert moved[0.0] > 10.0  # 2/3 g sin(theta) t^2 / 2 = 12.8 m
+    with pytest.raises(sedem.InvalidArgumentError, match="needs SEDEM_EFFECT_ROTATION"):
+        sedem.Simulation(effects=["rolling_resistance"])
+    with sedem.Simulation(effects=["rotation"]) as sim:
+        with pytest.raises(sedem.InvalidArgumentError, match="ROLLING_RESISTANCE is off"):
+            sim.add_material(rolling_friction=0.1)
+        b = sim.add_body(0.5)
+        with pytest.raises(sedem.InvalidArgumentError, match="ROLLING_RESISTANCE is off"):
+            sim.set_body_rolling_friction(b, 0.1)
+
+
 def test_a_few_discs_settle_on_the_floor(box):
     xy = [[-20.0 + 8.0 * k, 3.0 + 2.5 * (k % 2)] for k in range(6)]
     box.add_discs(xy, radius=[1.5, 2.0, 1.5, 2.0, 1.5, 2.0], material=0)

@@ -96,7 +96,7 @@ const Case cases[] = {
     {"unknown_key_in_list", "    friction: 0.3", "    frictoin: 0.3", "frictoin", "frictoin",
      "materials[0].frictoin",
      "unknown key; did you mean 'friction'? (keys of materials[0]: name, density, normal_stiffness, "
-     "shear_stiffness, friction, normal_damping_ratio)"},
+     "shear_stiffness, friction, normal_damping_ratio, rolling_friction, rolling_damping_ratio)"},
     {"unknown_key_no_suggestion", "  duration_ka: 500", "  duration_ka: 500\n  colour: red", "colour", "colour",
      "time.colour",
      "unknown key (keys of time: duration_ka, model_seconds_per_ka, settle_model_seconds, time_step_safety, "
@@ -185,6 +185,18 @@ const Case cases[] = {
     {"damping_ratio_without_dashpot", "    friction: 0.3", "    friction: 0.3\n    normal_damping_ratio: 0.2",
      "normal_damping_ratio", "0.2", "materials[0].normal_damping_ratio",
      "is 0.2 but the normal_dashpot effect is not in 'effects'"},
+    {"rolling_friction_without_effect", "    friction: 0.3", "    friction: 0.3\n    rolling_friction: 0.2",
+     "rolling_friction", "0.2", "materials[0].rolling_friction",
+     "is 0.2 but the rolling_resistance effect is not in 'effects'"},
+    {"rolling_damping_ratio_above_one", "    friction: 0.3", "    friction: 0.3\n    rolling_damping_ratio: 1.5",
+     "rolling_damping_ratio", "1.5", "materials[0].rolling_damping_ratio", "must be < 1 (got 1.5)"},
+    {"body_rolling_friction_without_effect", "  - name: block\n    friction: 0.5",
+     "  - name: block\n    friction: 0.5\n    rolling_friction: 0.1", "rolling_friction", "0.1",
+     "bodies[1].rolling_friction", "is 0.1 but the rolling_resistance effect is not in 'effects'"},
+    {"rolling_resistance_without_rotation", "effects: [viscous_damping, body_motion]",
+     "effects: [viscous_damping, body_motion, rolling_resistance]", "effects", "rolling_resistance", "effects[2]",
+     "rolling_resistance needs the rotation effect (discs that cannot turn have nothing to resist rolling; effects: "
+     "[viscous_damping, body_motion, rolling_resistance])"},
     {"viscous_damping_without_effect", "effects: [viscous_damping, body_motion]", "effects: [body_motion]",
      "viscous_damping:", "1e5", "viscous_damping",
      "is 100000 kg/s per m but the viscous_damping effect is not in 'effects'"},
@@ -247,7 +259,7 @@ const Case cases[] = {
     {"unknown_effect", "effects: [viscous_damping, body_motion]", "effects: [viscous_damping, body_motion, rotaton]",
      "effects", "rotaton", "effects[2]",
      "unknown effect 'rotaton'; did you mean 'rotation'? (effects: rotation, normal_dashpot, viscous_damping, "
-     "body_motion, energy_tracking, strain_tracking, cumulative_strain)"},
+     "body_motion, energy_tracking, rolling_resistance, strain_tracking, cumulative_strain)"},
     {"duplicate_effect", "effects: [viscous_damping, body_motion]",
      "effects: [viscous_damping, body_motion, viscous_damping]", "effects", "viscous_damping]", "effects[2]",
      "effect 'viscous_damping' is listed twice"},

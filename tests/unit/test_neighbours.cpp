@@ -254,15 +254,17 @@ TEST(Neighbours, RebuildByRowsEqualsRebuildByIds) {
     ASSERT_EQ(pa.i, pb.i);
     ASSERT_EQ(pa.j, pb.j);
     std::size_t live = 0;
-    for (std::size_t k = 0; k < pa.size(); ++k) {
-        EXPECT_EQ(pa.xs[k], pb.xs[k]) << "pair " << k;
-        live += pa.xs[k] != 0.0;
+    ASSERT_EQ(pa.history_size, pb.history_size);
+    ASSERT_EQ(pa.hist.size(), pa.size() * pa.history_size);
+    for (std::size_t k = 0; k < pa.hist.size(); ++k) {
+        EXPECT_EQ(pa.hist[k], pb.hist[k]) << "history value " << k;
+        live += pa.hist[k] != 0.0;
     }
     EXPECT_GT(live, 500u);  // the comparison covers loaded springs
     const WallList &wa = RebuildProbe::walls(*a), &wb = RebuildProbe::walls(*b);
     ASSERT_EQ(wa.start, wb.start);
     ASSERT_EQ(wa.segment, wb.segment);
-    EXPECT_EQ(wa.xs, wb.xs);
+    EXPECT_EQ(wa.hist, wb.hist);
     EXPECT_EQ(wa.side, wb.side);
     std::size_t wall_live = 0;
     for (std::int8_t sd : wa.side) wall_live += sd != 0;
@@ -398,10 +400,19 @@ TEST(Effects, OffEffectsHoldNoMemory) {
 }
 
 TEST(Effects, EachCombinationRunsItsOwnLoop) {
-    // Every one of the 32 combinations steps a small pile without error and stays finite.
+    // Every combination that can run steps a small pile without error and stays finite; the others
+    // (rolling resistance without rotation) are refused at creation.
+    int valid = 0;
     for (std::uint32_t eff = 0; eff <= effect::all; ++eff) {
+        if (!effect::valid(eff)) {
+            EXPECT_THROW(Simulation(options(eff)), Error) << "effects " << eff;
+            continue;
+        }
+        ++valid;
         Simulation s(options(eff, -9.81, (eff & effect::viscous_damping) ? 50.0 : 0.0));
-        s.add_material(material(1e7, 2e6, 0.5, (eff & effect::normal_dashpot) ? 0.3 : 0.0));
+        Material m = material(1e7, 2e6, 0.5, (eff & effect::normal_dashpot) ? 0.3 : 0.0);
+        if (eff & effect::rolling_resistance) m.rolling_friction = 0.2;
+        s.add_material(m);
         const int b = s.add_body(0.5);
         add_segment(s, b, -20, 0, 20, 0);
         if (eff & effect::body_motion) {
@@ -414,4 +425,5 @@ TEST(Effects, EachCombinationRunsItsOwnLoop) {
         for (double y : s.particles().y) ASSERT_TRUE(std::isfinite(y)) << "effects " << eff;
         EXPECT_EQ(s.disc_count(), 20u) << "effects " << eff;
     }
+    EXPECT_EQ(valid, 48);
 }

@@ -3,10 +3,10 @@
 //
 //   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N]   (no scene: the built-in demo)
 //   sedem analyse RUN.h5 [--csv FILE] [--no-write]
-//   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rotation|--no-rotation]
+//   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rolling-mu MU_R] [--rotation|--no-rotation]
 //                          [--seed S] [--threads T] [--per-pour N] [--damping-ratio Z]
 //                          [--viscous-damping NU] [--dump FILE.csv] [--seeds N] [--quiet]
-//   sedem calibrate biaxial [SCENE.yaml] [--discs N] [--mu MU] [--rotation|--no-rotation]
+//   sedem calibrate biaxial [SCENE.yaml] [--discs N] [--mu MU] [--rolling-mu MU_R] [--rotation|--no-rotation]
 //                           [--pressures-mpa P,P,...] [--seed S] [--seeds N] [--threads T]
 //                           [--time-step-safety F] [--max-strain E] [--csv FILE] [--quiet]
 //
@@ -59,7 +59,7 @@ std::string hms(double seconds) {
 struct ReposeArgs {
     std::string scene_path;
     std::size_t discs = 1600, per_pour = 10;
-    double mu = -1.0, damping_ratio = -1.0, viscous = -1.0, time_step_safety = -1.0;
+    double mu = -1.0, rolling_mu = -1.0, damping_ratio = -1.0, viscous = -1.0, time_step_safety = -1.0;
     bool rotation = false;
     CLI::Option *rotation_opt = nullptr, *seed_opt = nullptr;
     std::uint64_t seed = 1;
@@ -106,6 +106,7 @@ int calibrate_repose_one(const ReposeArgs &a, std::uint64_t seed, double &angle)
         a.scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(a.scene_path);
     sedem::delta::ReposeOptions o = sedem::delta::repose_options_from_scene(spec);
     if (a.mu >= 0) o.material.friction = a.mu;
+    if (a.rolling_mu >= 0) o.material.rolling_friction = a.rolling_mu;
     if (a.damping_ratio >= 0) o.material.normal_damping_ratio = a.damping_ratio;
     if (a.viscous >= 0) o.viscous_damping = a.viscous;
     if (a.time_step_safety > 0) o.time_step_safety = a.time_step_safety;
@@ -115,10 +116,10 @@ int calibrate_repose_one(const ReposeArgs &a, std::uint64_t seed, double &angle)
     o.discs = a.discs;
     o.discs_per_pour = a.per_pour;
     std::fprintf(stderr,
-                 "sedem %s calibrate repose: %s, material '%s' (mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), "
+                 "sedem %s calibrate repose: %s, material '%s' (mu %g, rolling mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), "
                  "%s discs, radii %g-%g m (mean %g m), viscous damping %g kg/s/m, normal damping ratio %g, %zu discs, %zu per pour, seed %llu\n",
                  sedem::version_string().c_str(), a.scene_path.empty() ? "built-in demo" : a.scene_path.c_str(),
-                 spec.supply.material.c_str(), o.material.friction, o.material.normal_stiffness,
+                 spec.supply.material.c_str(), o.material.friction, o.material.rolling_friction, o.material.normal_stiffness,
                  o.material.shear_stiffness, o.material.density, o.rotation ? "rotating" : "non-rotating",
                  o.radius.min(), o.radius.max(), o.radius.mean(), o.viscous_damping, o.material.normal_damping_ratio, o.discs, o.discs_per_pour,
                  static_cast<unsigned long long>(o.seed));
@@ -168,7 +169,7 @@ int calibrate_repose_one(const ReposeArgs &a, std::uint64_t seed, double &angle)
 struct BiaxialArgs {
     std::string scene_path;
     std::size_t discs = 1000, seeds = 3;
-    double mu = -1.0, time_step_safety = -1.0, max_strain = 0.15, compaction_mu = -1.0;
+    double mu = -1.0, rolling_mu = -1.0, time_step_safety = -1.0, max_strain = 0.15, compaction_mu = -1.0;
     std::vector<double> pressures_mpa = {1.0, 5.0, 20.0};
     bool rotation = false;
     CLI::Option *rotation_opt = nullptr, *seed_opt = nullptr;
@@ -183,6 +184,7 @@ int calibrate_biaxial(const BiaxialArgs &a) {
         a.scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(a.scene_path);
     sedem::delta::BiaxialOptions o = sedem::delta::biaxial_options_from_scene(spec);
     if (a.mu >= 0) o.material.friction = a.mu;
+    if (a.rolling_mu >= 0) o.material.rolling_friction = a.rolling_mu;
     if (a.compaction_mu >= 0) o.compaction_friction = a.compaction_mu;
     if (a.time_step_safety > 0) o.time_step_safety = a.time_step_safety;
     if (a.rotation_opt->count() > 0) o.rotation = a.rotation;
@@ -194,12 +196,12 @@ int calibrate_biaxial(const BiaxialArgs &a) {
     for (double p : a.pressures_mpa) o.confining_pa.push_back(p * 1e6);
     const std::uint64_t first = a.seed_opt->count() > 0 ? a.seed : spec.seed;
     std::fprintf(stderr,
-                 "sedem %s calibrate biaxial: %s, material '%s' (mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), %s discs, "
+                 "sedem %s calibrate biaxial: %s, material '%s' (mu %g, rolling mu %g, K_n %g N/m, K_s %g N/m, density %g kg/m^3), %s discs, "
                  "radii %g-%g m (mean %g m), viscous damping %g kg/s/m, normal damping ratio %g, time-step factor %g, %zu discs, "
                  "compaction mu %g, seeds %llu-%llu\n",
                  sedem::version_string().c_str(), a.scene_path.empty() ? "built-in demo" : a.scene_path.c_str(),
-                 spec.supply.material.c_str(), o.material.friction, o.material.normal_stiffness, o.material.shear_stiffness,
-                 o.material.density, o.rotation ? "rotating" : "non-rotating", o.radius.min(), o.radius.max(), o.radius.mean(),
+                 spec.supply.material.c_str(), o.material.friction, o.material.rolling_friction, o.material.normal_stiffness,
+                 o.material.shear_stiffness, o.material.density, o.rotation ? "rotating" : "non-rotating", o.radius.min(), o.radius.max(), o.radius.mean(),
                  o.viscous_damping, o.material.normal_damping_ratio, o.time_step_safety, o.discs, o.compaction_friction,
                  static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + a.seeds - 1));
     const auto t0 = std::chrono::steady_clock::now();
@@ -371,6 +373,9 @@ int main(int argc, char **argv) {
     repose_cmd->add_option("scene", ra.scene_path, "Scene file (default: the built-in demo)");
     repose_cmd->add_option("--discs", ra.discs, "Discs in the heap")->capture_default_str()->check(CLI::PositiveNumber);
     repose_cmd->add_option("--mu", ra.mu, "Interparticle friction (overrides the scene's material)")->check(CLI::NonNegativeNumber);
+    repose_cmd->add_option("--rolling-mu", ra.rolling_mu,
+                           "Rolling friction mu_r of discs and floor (overrides the scene's material; > 0 needs --rotation)")
+        ->check(CLI::NonNegativeNumber);
     ra.rotation_opt = repose_cmd->add_flag("--rotation,!--no-rotation", ra.rotation, "Rotating discs or not (default: the scene's effects)");
     ra.seed_opt = repose_cmd->add_option("--seed", ra.seed, "Random seed (default: the scene's)");
     repose_cmd->add_option("--threads", ra.threads, "OpenMP threads (overrides the scene)");
@@ -393,6 +398,9 @@ int main(int argc, char **argv) {
     biax_cmd->add_option("scene", ba.scene_path, "Scene file (default: the built-in demo)");
     biax_cmd->add_option("--discs", ba.discs, "Discs in the sample")->capture_default_str()->check(CLI::Range(16, 10000000));
     biax_cmd->add_option("--mu", ba.mu, "Interparticle friction (overrides the scene's material)")->check(CLI::NonNegativeNumber);
+    biax_cmd->add_option("--rolling-mu", ba.rolling_mu,
+                         "Rolling friction mu_r between discs (overrides the scene's material; > 0 needs --rotation)")
+        ->check(CLI::NonNegativeNumber);
     ba.rotation_opt = biax_cmd->add_flag("--rotation,!--no-rotation", ba.rotation, "Rotating discs or not (default: the scene's effects)");
     biax_cmd->add_option("--pressures-mpa", ba.pressures_mpa, "Confining pressures (MPa)")
         ->delimiter(',')->capture_default_str()->check(CLI::PositiveNumber);

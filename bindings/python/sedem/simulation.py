@@ -100,7 +100,8 @@ class Simulation:
     given keep the C defaults (``sedem_options_init``):
 
     - effects: :class:`Effect` flags, an int, a name or a list of names ("rotation",
-      "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking"); default
+      "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking",
+      "rolling_resistance"); default
       viscous damping only.
     - threads: OpenMP threads (0: OpenMP's default).
     - domain_min, domain_max: corners of the domain box (m); discs leaving it are removed.
@@ -201,7 +202,9 @@ class Simulation:
         Keyword arguments (``sedem_material``; defaults from ``sedem_material_init``):
         density (kg/m^3, 2200), normal_stiffness (K_n, N/m per m, 1e10), shear_stiffness (K_s,
         N/m per m, 2/7 x 1e10), friction (Coulomb mu, 0.5), normal_damping_ratio (zeta in
-        [0, 1) for the normal dashpot effect, 0). Mixing rule between materials: see sedem.h.
+        [0, 1) for the normal dashpot effect, 0), rolling_friction (mu_r >= 0 for the rolling
+        resistance effect, 0), rolling_damping_ratio (eta_r in [0, 1), 0.3). Mixing rule between
+        materials: see sedem.h.
         """
         m = fill_struct(capi.material(), properties, "add_material")
         return capi.add_material(self.handle, m)
@@ -215,6 +218,11 @@ class Simulation:
         """Add a rigid boundary body with its friction coefficient (>= 0) and return its id. It
         starts at rest; give it segments with :meth:`add_polyline`."""
         return capi.add_body(self.handle, float(friction))
+
+    def set_body_rolling_friction(self, body, rolling_friction):
+        """Set a body's rolling friction coefficient mu_r (>= 0; a new body has 0) against discs,
+        for the rolling resistance effect (> 0 needs it)."""
+        capi.set_body_rolling_friction(self.handle, int(body), float(rolling_friction))
 
     @property
     def body_count(self):
