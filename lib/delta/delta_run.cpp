@@ -58,6 +58,13 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
     sim_ = std::make_unique<Simulation>(o);
 
     int supply_material = -1;
+    double density_min = INFINITY;  // of the materials the supply delivers
+    auto supplied = [&sp](const std::string &name) {
+        if (name == sp.supply.material) return true;
+        for (const auto &w : sp.supply.material_windows)
+            if (w.material == name) return true;
+        return false;
+    };
     for (const auto &m : sp.materials) {
         Material mm;
         mm.density = m.density;
@@ -68,7 +75,9 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
         mm.rolling_friction = m.rolling_friction;
         mm.rolling_damping_ratio = m.rolling_damping_ratio;
         const int id = sim_->add_material(mm);
+        material_ids_.push_back(id);
         if (m.name == sp.supply.material) supply_material = id;
+        if (supplied(m.name)) density_min = std::min(density_min, m.density);
     }
     if (supply_material < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: supply.material '", sp.supply.material, "' is not a material");
     material_ = supply_material;
@@ -97,7 +106,7 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
     }
     // Fix the time step from the smallest disc the supply can deliver, so the run has a step
     // before the first package and keeps it as discs arrive.
-    const double m_min = sp.materials[supply_material].density * M_PI * radius_.min() * radius_.min();
+    const double m_min = density_min * M_PI * radius_.min() * radius_.min();
     sim_->set_time_step(sim_->time_step_for_mass(m_min));
     if (sp.fault.enabled && fault_body_ < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: fault.hanging_wall '", sp.fault.hanging_wall, "' is not a body");
     if (sp.tilt.enabled && tilt_body_ < 0) fail(SEDEM_ERR_UNKNOWN_ID, "scene: tilt.body '", sp.tilt.body, "' is not a body");
@@ -327,6 +336,13 @@ void DeltaRun::advance_motion(double from_ka, double to_ka) {
     sim_->advance((to_ka - from_ka) * spec_.time.model_seconds_per_ka);
 }
 
+int DeltaRun::package_material(double t_ka) const {
+    const std::string &name = spec_.supply.material_at(t_ka);
+    for (std::size_t m = 0; m < spec_.materials.size(); ++m)
+        if (spec_.materials[m].name == name) return material_ids_[m];
+    fail(SEDEM_ERR_UNKNOWN_ID, "scene: material '", name, "' of the supply is not a material");
+}
+
 void DeltaRun::place_package(int k) {
     const double t = k * spec_.supply.package_interval_ka;
     const double sl = sea_level_at(t);
@@ -349,7 +365,7 @@ void DeltaRun::place_package(int k) {
     req.wave_base = spec_.supply.wave_base;
     req.x0 = spec_.supply.x_range[0];
     req.x1 = spec_.supply.x_range[1];
-    const deposition::PackageOutcome out = deposition::add_package(*sim_, req, material_, rng_);
+    const deposition::PackageOutcome out = deposition::add_package(*sim_, req, package_material(t), rng_);
     const deposition::PackageResult &res = out.result;
     const double shore = out.shoreline_x;
     const std::vector<std::uint64_t> &ids = out.ids;

@@ -361,6 +361,19 @@ class Checker {
         if (u.material.empty())
             return fail_at("supply.material", "must name a material (materials: ", join(material_names()), ")");
         if (need_reference("supply.material", u.material, material_names(), "material", "materials")) return true;
+        for (std::size_t i = 0; i < u.material_windows.size(); ++i) {
+            const MaterialWindow &w = u.material_windows[i];
+            const std::string p = cat("supply.material_windows[", i, "].");
+            if (need_reference(p + "material", w.material, material_names(), "material", "materials") ||
+                need_non_negative(p + "from_ka", w.from_ka) || need_positive(p + "duration_ka", w.duration_ka) ||
+                need_non_negative(p + "every_ka", w.every_ka))
+                return true;
+            if (w.every_ka > 0 && w.every_ka < w.duration_ka)
+                return fail_at(p + "every_ka", "must be 0 (once) or >= duration_ka (", w.duration_ka, "; got ", w.every_ka, ")");
+            if (w.from_ka >= s_.time.duration_ka)
+                return fail_at(p + "from_ka", "is at or after the end of the run (time.duration_ka = ", s_.time.duration_ka,
+                               "): the window would hold no package");
+        }
         if (u.placement != "shoreline" && u.placement != "wave_base") {
             const std::string near = closest_match(u.placement, {"shoreline", "wave_base"});
             return fail_at("supply.placement", "unknown placement '", u.placement, "'",

@@ -3,6 +3,7 @@
 // (ka, m/ka, m^2/ka, degrees); the delta driver converts them with the time compression.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -68,11 +69,27 @@ struct RadiusSpec {
     std::vector<double> radii, weights;       // m and relative weights, discrete only
 };
 
+// A time window in which the supply delivers another material: packages whose time lies in
+// [from_ka + k every_ka, from_ka + k every_ka + duration_ka) for k = 0, 1, ... (only k = 0 when
+// every_ka is 0) are made of `material`.
+struct MaterialWindow {
+    std::string material;                     // a MaterialSpec name
+    double from_ka = 0.0;
+    double duration_ka = 0.0;
+    double every_ka = 0.0;                    // 0: once
+    bool contains(double t_ka) const;
+};
+
 struct SupplySpec {
     double area_per_ka = 5000.0;              // m^2 of disc area per ka
     double package_interval_ka = 1.0;         // one package every this many ka
     RadiusSpec radius;
     std::string material;                     // a MaterialSpec name
+    // Windows of other materials; a package takes the first window listed that holds its time,
+    // else `material`.
+    std::vector<MaterialWindow> material_windows;
+    // The material of the package at t_ka (a name).
+    const std::string &material_at(double t_ka) const;
     std::string placement = "shoreline";      // "shoreline" (the paper's heuristic) or "wave_base"
     int direction = 1;                        // shoreline placement: +1 progrades towards +x
     double wave_base = 20.0;                  // wave_base placement: depth below sea level (m)
@@ -135,5 +152,21 @@ struct SceneSpec {
     TimeSpec time;
     AnalysisSpec analysis;
 };
+
+// Package times are multiples of the package interval, so a window's edges are compared with a
+// tolerance far below any interval (1e-9 ka): a package at exactly from_ka is in, one at exactly
+// from_ka + duration_ka is out.
+inline bool MaterialWindow::contains(double t_ka) const {
+    const double u0 = t_ka - from_ka + 1e-9;
+    if (u0 < 0) return false;
+    const double u = every_ka > 0 ? std::fmod(u0, every_ka) : u0;
+    return u < duration_ka;
+}
+
+inline const std::string &SupplySpec::material_at(double t_ka) const {
+    for (const auto &w : material_windows)
+        if (w.contains(t_ka)) return w.material;
+    return material;
+}
 
 }  // namespace sedem::scene

@@ -394,12 +394,22 @@ class Parser {
     }
 
     void supply(const Value &v, SupplySpec &u) {
-        const Map m = open(v, {"area_m2_per_ka", "package_interval_ka", "radius", "material", "placement",
-                               "direction", "wave_base_m", "x_range_m"});
+        const Map m = open(v, {"area_m2_per_ka", "package_interval_ka", "radius", "material", "material_windows",
+                               "placement", "direction", "wave_base_m", "x_range_m"});
         if (auto x = m.get("area_m2_per_ka")) u.area_per_ka = number(*x);
         if (auto x = m.get("package_interval_ka")) u.package_interval_ka = number(*x);
         if (auto x = m.get("radius")) radius(*x, u.radius);
         if (auto x = m.get("material")) u.material = text_of(*x);
+        if (auto x = m.get("material_windows"))
+            for (auto &e : sequence(*x, "a sequence of {material, from_ka, duration_ka, every_ka} windows")) {
+                const Map w = open(e, {"material", "from_ka", "duration_ka", "every_ka"});
+                MaterialWindow mw;
+                mw.material = text_of(required(w, "material"));
+                mw.from_ka = number(required(w, "from_ka"));
+                mw.duration_ka = number(required(w, "duration_ka"));
+                if (auto y = w.get("every_ka")) mw.every_ka = number(*y);
+                u.material_windows.push_back(mw);
+            }
         if (auto x = m.get("placement")) u.placement = text_of(*x);
         if (auto x = m.get("direction")) u.direction = integer<int>(*x, "+1 or -1");
         if (auto x = m.get("wave_base_m")) u.wave_base = number(*x);
@@ -631,6 +641,16 @@ std::string scene_to_yaml(const SceneSpec &s) {
     if (!u.material.empty()) {
         e << Key << "material" << Value;
         emit_name(e, u.material);
+    }
+    if (!u.material_windows.empty()) {
+        e << Key << "material_windows" << Value << BeginSeq;
+        for (const auto &w : u.material_windows) {
+            e << YAML::Flow << BeginMap << Key << "material" << Value;
+            emit_name(e, w.material);
+            e << Key << "from_ka" << Value << num(w.from_ka) << Key << "duration_ka" << Value << num(w.duration_ka)
+              << Key << "every_ka" << Value << num(w.every_ka) << EndMap;
+        }
+        e << EndSeq;
     }
     e << Key << "placement" << Value;
     emit_name(e, u.placement);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "analysis/strain.hpp"
 #include "core/error.hpp"
@@ -208,6 +209,38 @@ TEST(DeltaRun, SameSeedSameRun) {
     DeltaRun c(other);
     c.run_until(30.0);
     EXPECT_NE(c.snapshot().x, sa.x);
+}
+
+// Material windows: the packages whose time lies in a window are made of its material, the rest of
+// the supply's; the snapshot says which disc is which, and the time step is fixed by the lightest
+// disc either material can deliver.
+TEST(DeltaRun, MaterialWindowsGiveEachPackageItsMaterial) {
+    scene::SceneSpec s = small_fault_scene();
+    scene::MaterialSpec mud = s.materials[0];
+    mud.name = "mud";
+    mud.density = 1800.0;
+    mud.friction = 0.1;
+    s.materials.push_back(mud);
+    s.supply.material_windows = {{"mud", 10.0, 10.0, 30.0}};  // packages at 10 and 40 ka
+    DeltaRun run(s);
+    EXPECT_NEAR(run.simulation().time_step(), s.time.time_step_safety * std::sqrt(1800.0 * M_PI * 400.0 / 1e9), 1e-12);
+    run.run_until(60.0);
+    const io::SnapshotData snap = run.snapshot();
+    std::size_t muds = 0;
+    for (std::size_t k = 0; k < snap.id.size(); ++k) {
+        const double t = snap.deposition_time_ka[k];
+        const bool in_window = t == 10.0 || t == 40.0;
+        EXPECT_EQ(snap.material[k], in_window ? 1 : 0) << "disc deposited at " << t << " ka";
+        muds += snap.material[k] == 1;
+    }
+    EXPECT_GT(muds, 0u);
+    EXPECT_LT(muds, snap.id.size());
+    // The example scene runs the same rule: mud every 80 ka for 10 ka.
+    const scene::SceneSpec ex = scene::parse_scene_file(std::string(SEDEM_SCENES_DIR) + "/demo_mud_packets.yaml");
+    ASSERT_EQ(ex.supply.material_windows.size(), 1u);
+    for (const double t : {75.0, 80.0, 85.0, 90.0, 155.0, 160.0, 165.0, 170.0})
+        EXPECT_EQ(ex.supply.material_at(t), (t == 80.0 || t == 85.0 || t == 160.0 || t == 165.0) ? "mud" : "sediment")
+            << t << " ka";
 }
 
 // The scene's time-step factor sets dt from the smallest disc the supply can deliver and the

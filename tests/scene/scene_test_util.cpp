@@ -37,6 +37,8 @@ std::string first_difference(const SceneSpec &a, const SceneSpec &b) {
         d.eq(p + "shear_stiffness", x.shear_stiffness, y.shear_stiffness);
         d.eq(p + "friction", x.friction, y.friction);
         d.eq(p + "normal_damping_ratio", x.normal_damping_ratio, y.normal_damping_ratio);
+        d.eq(p + "rolling_friction", x.rolling_friction, y.rolling_friction);
+        d.eq(p + "rolling_damping_ratio", x.rolling_damping_ratio, y.rolling_damping_ratio);
     }
     d.eq("bodies.size", a.bodies.size(), b.bodies.size());
     for (std::size_t i = 0; d.first.empty() && i < a.bodies.size(); ++i) {
@@ -44,6 +46,7 @@ std::string first_difference(const SceneSpec &a, const SceneSpec &b) {
         const std::string p = "bodies[" + std::to_string(i) + "].";
         d.eq(p + "name", x.name, y.name);
         d.eq(p + "friction", x.friction, y.friction);
+        d.eq(p + "rolling_friction", x.rolling_friction, y.rolling_friction);
         d.eq(p + "element_radius_m", x.element_radius_m, y.element_radius_m);
         d.eq(p + "polylines", x.polylines, y.polylines);
         d.eq(p + "closed", x.closed, y.closed);
@@ -73,6 +76,15 @@ std::string first_difference(const SceneSpec &a, const SceneSpec &b) {
     d.eq("supply.radius.radii", a.supply.radius.radii, b.supply.radius.radii);
     d.eq("supply.radius.weights", a.supply.radius.weights, b.supply.radius.weights);
     d.eq("supply.material", a.supply.material, b.supply.material);
+    d.eq("supply.material_windows.size", a.supply.material_windows.size(), b.supply.material_windows.size());
+    for (std::size_t i = 0; d.first.empty() && i < a.supply.material_windows.size(); ++i) {
+        const auto &x = a.supply.material_windows[i], &y = b.supply.material_windows[i];
+        const std::string p = "supply.material_windows[" + std::to_string(i) + "].";
+        d.eq(p + "material", x.material, y.material);
+        d.eq(p + "from_ka", x.from_ka, y.from_ka);
+        d.eq(p + "duration_ka", x.duration_ka, y.duration_ka);
+        d.eq(p + "every_ka", x.every_ka, y.every_ka);
+    }
     d.eq("supply.placement", a.supply.placement, b.supply.placement);
     d.eq("supply.direction", a.supply.direction, b.supply.direction);
     d.eq("supply.wave_base", a.supply.wave_base, b.supply.wave_base);

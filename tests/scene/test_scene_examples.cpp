@@ -119,6 +119,18 @@ SceneSpec demo() {
     return s;
 }
 
+// The demo with a weak mud (density 1800, friction 0.1) for 10 ka every 80 ka.
+SceneSpec demo_mud_packets() {
+    SceneSpec s = demo();
+    MaterialSpec mud = sediment(1e9);
+    mud.name = "mud";
+    mud.density = 1800;
+    mud.friction = 0.1;
+    s.materials.push_back(mud);
+    s.supply.material_windows = {{"mud", 80.0, 10.0, 80.0}};
+    return s;
+}
+
 struct Example {
     const char *file;
     SceneSpec (*expected)();
@@ -131,6 +143,7 @@ const Example examples[] = {
     {"exp4_slip_doubles.yaml", [] { return exp_slip_change(4.0); }},
     {"exp5_slip_halves.yaml", [] { return exp_slip_change(1.0); }},
     {"demo.yaml", demo},
+    {"demo_mud_packets.yaml", demo_mud_packets},
 };
 
 std::string read(const std::string &path) {
