@@ -82,5 +82,6 @@ time:
   duration_ka: 500
   model_seconds_per_ka: 79.488     # the paper's compression: 0.46 days of model time for 500 ka
   settle_model_seconds: 5          # boundary motion pauses this long after each package
+  time_step_safety: 0.3             # dt = 0.3 sqrt(m_min/K_n), as the paper-scale scenes (docs/accuracy-cost.md)
   output_ka: [100, 200, 250, 300, 400, 500]   # Figure 5 a-f (250 ka: just before the change)
   packet_ka: 40                    # deposition packets for colouring (c. 40 ka)
