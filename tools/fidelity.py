@@ -547,37 +547,32 @@ def markdown(rows: list[Row], ensembles) -> str:
     return out.getvalue()
 
 
+def finished_runs(root: str, name: str, sedem: str, quiet: bool = False) -> list[Run]:
+    """The runs of out/<name>/seed-*/ that reached the end of their scene; the others (unreadable,
+    or still running) are skipped, saying why unless quiet."""
+    runs = []
+    for p in sorted(glob.glob(os.path.join(root, name, "seed-*", "run.h5"))):
+        try:
+            run = load_run(p, sedem)
+        except (OSError, subprocess.CalledProcessError, KeyError) as e:
+            print(f"fidelity: skipping {p}: {e}", file=sys.stderr)
+            continue
+        end = float(run.scene.get("time", {}).get("duration_ka", math.nan))
+        if not any(abs(t - end) < 1e-6 for t in run.snapshots):
+            if not quiet:
+                print(f"fidelity: skipping {p}: no snapshot at the end of the run ({end:g} ka) yet", file=sys.stderr)
+            continue
+        runs.append(run)
+    return runs
+
+
 def find_ensembles(root: str, sedem: str, which: int) -> tuple[dict[int, list[Run]], dict[int, str]]:
     ens, scene_of = {}, {}
     for exp, scenes in EXPERIMENTS.items():
-        name = scenes[which]
-        paths = sorted(glob.glob(os.path.join(root, name, "seed-*", "run.h5")))
-        runs = []
-        for p in paths:
-            try:
-                run = load_run(p, sedem)
-            except (OSError, subprocess.CalledProcessError, KeyError) as e:
-                print(f"fidelity: skipping {p}: {e}", file=sys.stderr)
-                continue
-            end = float(run.scene.get("time", {}).get("duration_ka", math.nan))
-            if not any(abs(t - end) < 1e-6 for t in run.snapshots):
-                print(f"fidelity: skipping {p}: no snapshot at the end of the run ({end:g} ka) yet", file=sys.stderr)
-                continue
-            runs.append(run)
-        ens[exp] = runs
-        scene_of[exp] = name
+        ens[exp] = finished_runs(root, scenes[which], sedem)
+        scene_of[exp] = scenes[which]
     for name in RECORDS if which == 0 else ():
-        runs = []
-        for p in sorted(glob.glob(os.path.join(root, name, "seed-*", "run.h5"))):
-            try:
-                run = load_run(p, sedem)
-            except (OSError, subprocess.CalledProcessError, KeyError) as e:
-                print(f"fidelity: skipping {p}: {e}", file=sys.stderr)
-                continue
-            end = float(run.scene.get("time", {}).get("duration_ka", math.nan))
-            if any(abs(t - end) < 1e-6 for t in run.snapshots):
-                runs.append(run)
-        ens[name] = runs
+        ens[name] = finished_runs(root, name, sedem, quiet=True)
     return ens, scene_of
 
 

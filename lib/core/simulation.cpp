@@ -63,31 +63,28 @@ int Simulation::add_material(const Material &m) {
     auto positive = [](const char *name, double v) {
         if (!finite(v) || !(v > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "material ", name, " must be finite and > 0, got ", v);
     };
+    auto non_negative = [](const char *name, double v) {
+        if (!finite(v) || v < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "material ", name, " must be finite and >= 0, got ", v);
+    };
+    auto ratio = [](const char *name, double v) {
+        if (!finite(v) || v < 0 || v >= 1) fail(SEDEM_ERR_INVALID_ARGUMENT, "material ", name, " must be in [0, 1), got ", v);
+    };
+    // A coefficient of an effect that is off would be ignored: refused instead.
+    auto needs = [this](const char *name, double v, std::uint32_t eff, const char *eff_name) {
+        if (v > 0 && !(opt_.effects & eff))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "material ", name, " is ", v, " but ", eff_name, " is off");
+    };
     positive("density (kg/m^3)", m.density);
     positive("normal_stiffness (N/m)", m.normal_stiffness);
-    if (!finite(m.shear_stiffness) || m.shear_stiffness < 0)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material shear_stiffness (N/m) must be finite and >= 0, got ", m.shear_stiffness);
-    if (!finite(m.friction) || m.friction < 0)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material friction must be finite and >= 0, got ", m.friction);
-    if (!finite(m.normal_damping_ratio) || m.normal_damping_ratio < 0 || m.normal_damping_ratio >= 1)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material normal_damping_ratio must be in [0, 1), got ", m.normal_damping_ratio);
-    if (m.normal_damping_ratio > 0 && !(opt_.effects & effect::normal_dashpot))
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material normal_damping_ratio is ", m.normal_damping_ratio,
-             " but SEDEM_EFFECT_NORMAL_DASHPOT is off");
-    if (!finite(m.rolling_friction) || m.rolling_friction < 0)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_friction must be finite and >= 0, got ", m.rolling_friction);
-    if (!finite(m.rolling_damping_ratio) || m.rolling_damping_ratio < 0 || m.rolling_damping_ratio >= 1)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_damping_ratio must be in [0, 1), got ", m.rolling_damping_ratio);
-    if (m.rolling_friction > 0 && !(opt_.effects & effect::rolling_resistance))
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "material rolling_friction is ", m.rolling_friction,
-             " but SEDEM_EFFECT_ROLLING_RESISTANCE is off");
-    if (dt_explicit_ > 0 && p_.size() > 0) {
-        const double k = std::max(stiffness_bound(), material_stiffness(m, std::max(m.rolling_friction, rolling_friction_max())));
-        const double lim = limit_for(mass_min(), k);
-        if (dt_explicit_ > lim)
-            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "material would make the explicit time step ", dt_explicit_,
-                 " s unstable: limit with it is ", lim, " s");
-    }
+    non_negative("shear_stiffness (N/m)", m.shear_stiffness);
+    non_negative("friction", m.friction);
+    ratio("normal_damping_ratio", m.normal_damping_ratio);
+    needs("normal_damping_ratio", m.normal_damping_ratio, effect::normal_dashpot, "SEDEM_EFFECT_NORMAL_DASHPOT");
+    non_negative("rolling_friction", m.rolling_friction);
+    ratio("rolling_damping_ratio", m.rolling_damping_ratio);
+    needs("rolling_friction", m.rolling_friction, effect::rolling_resistance, "SEDEM_EFFECT_ROLLING_RESISTANCE");
+    check_explicit_step(std::max(stiffness_bound(), material_stiffness(m, std::max(m.rolling_friction, rolling_friction_max()))),
+                        "material would make");
     materials_.push_back(m);
     table_.rebuild(materials_);
     forces_valid_ = false;
@@ -110,15 +107,20 @@ void Simulation::set_body_rolling_friction(int b, double mu_r) {
         fail(SEDEM_ERR_INVALID_ARGUMENT, "body rolling friction must be finite and >= 0, got ", mu_r);
     if (mu_r > 0 && !(opt_.effects & effect::rolling_resistance))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "body rolling friction is ", mu_r, " but SEDEM_EFFECT_ROLLING_RESISTANCE is off");
-    if (dt_explicit_ > 0 && p_.size() > 0) {
-        double k = 0.0;
-        for (const auto &m : materials_) k = std::max(k, material_stiffness(m, std::max(mu_r, rolling_friction_max())));
-        const double lim = limit_for(mass_min(), k);
-        if (dt_explicit_ > lim)
-            fail(SEDEM_ERR_UNSTABLE_TIME_STEP, "rolling friction ", mu_r, " would make the explicit time step ",
-                 dt_explicit_, " s unstable: limit with it is ", lim, " s");
-    }
+    double k = 0.0;
+    for (const auto &m : materials_) k = std::max(k, material_stiffness(m, std::max(mu_r, rolling_friction_max())));
+    std::ostringstream what;
+    what << "rolling friction " << mu_r << " would make";
+    check_explicit_step(k, what.str());
     bodies_[b].rolling_friction = mu_r;
+}
+
+void Simulation::check_explicit_step(double k, const std::string &what) const {
+    if (!(dt_explicit_ > 0 && p_.size() > 0)) return;
+    const double lim = limit_for(mass_min(), k);
+    if (dt_explicit_ > lim)
+        fail(SEDEM_ERR_UNSTABLE_TIME_STEP, what, " the explicit time step ", dt_explicit_, " s unstable: limit with it is ",
+             lim, " s");
 }
 
 const Body &Simulation::body(int b) const {

@@ -124,6 +124,9 @@ private:
     double stiffness_bound() const;  // the largest material_stiffness
     double material_stiffness(const Material &m, double mu_r) const;
     double rolling_friction_max() const;
+    // With an explicit time step and discs: refuses (SEDEM_ERR_UNSTABLE_TIME_STEP, the message
+    // beginning with `what`) a change that would make the bound stiffness k.
+    void check_explicit_step(double k, const std::string &what) const;
     double limit_for(double m_min, double k) const;
     void run(std::uint64_t n, double dt);
     void run_unguarded(std::uint64_t n, double dt);

@@ -75,7 +75,6 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
         mm.rolling_friction = m.rolling_friction;
         mm.rolling_damping_ratio = m.rolling_damping_ratio;
         const int id = sim_->add_material(mm);
-        material_ids_.push_back(id);
         if (m.name == sp.supply.material) supply_material = id;
         if (supplied(m.name)) density_min = std::min(density_min, m.density);
     }
@@ -337,9 +336,10 @@ void DeltaRun::advance_motion(double from_ka, double to_ka) {
 }
 
 int DeltaRun::package_material(double t_ka) const {
+    // The scene's materials were added in order to a new simulator, so material m has id m.
     const std::string &name = spec_.supply.material_at(t_ka);
     for (std::size_t m = 0; m < spec_.materials.size(); ++m)
-        if (spec_.materials[m].name == name) return material_ids_[m];
+        if (spec_.materials[m].name == name) return static_cast<int>(m);
     fail(SEDEM_ERR_UNKNOWN_ID, "scene: material '", name, "' of the supply is not a material");
 }
 

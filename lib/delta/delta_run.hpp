@@ -152,7 +152,6 @@ private:
     std::vector<std::string> body_names_;
     std::vector<std::int32_t> segment_body_;
     int material_ = 0;                     // the supply's material
-    std::vector<int> material_ids_;        // of spec_.materials, in order
     // The material of the package at t_ka: the supply's, or a material window's.
     int package_material(double t_ka) const;
     int fault_body_ = -1, tilt_body_ = -1;

@@ -71,7 +71,7 @@ template <class E> struct ContactLaw {
     // Out: fn, ft (N/m), and with energy tracking diss, the work dissipated over the step (J/m).
     static inline void evaluate(bool touch, double overlap, double vn, double dxs, double kn, double ks, double inv_ks,
                                 double mu, double zeta, double m_red, double dt, double *hist, std::size_t stride,
-                                double &fn, double &ft, double &diss, const Rolling &rl = {}, double *mr = nullptr) {
+                                double &fn, double &ft, double &diss, const Rolling &rl, double *mr) {
         fn = touch ? normal_spring::force(kn, overlap) : 0.0;
         diss = 0.0;
         if constexpr (E::dashpot) {

@@ -31,11 +31,11 @@ inline double harmonic_mean(double a, double b) { return a + b > 0.0 ? 2.0 * a *
 // Documented rule (sedem.h): stiffnesses harmonic mean, friction and rolling friction minimum,
 // damping ratios mean.
 inline ContactParams mix(const Material &a, const Material &b) {
+    const double kn = harmonic_mean(a.normal_stiffness, b.normal_stiffness);
     const double ks = harmonic_mean(a.shear_stiffness, b.shear_stiffness);
-    return {harmonic_mean(a.normal_stiffness, b.normal_stiffness), ks, std::min(a.friction, b.friction),
-            0.5 * (a.normal_damping_ratio + b.normal_damping_ratio), ks > 0.0 ? 1.0 / ks : 0.0,
-            std::min(a.rolling_friction, b.rolling_friction), 0.5 * (a.rolling_damping_ratio + b.rolling_damping_ratio),
-            std::sqrt(harmonic_mean(a.normal_stiffness, b.normal_stiffness))};
+    return {kn, ks, std::min(a.friction, b.friction), 0.5 * (a.normal_damping_ratio + b.normal_damping_ratio),
+            ks > 0.0 ? 1.0 / ks : 0.0, std::min(a.rolling_friction, b.rolling_friction),
+            0.5 * (a.rolling_damping_ratio + b.rolling_damping_ratio), std::sqrt(kn)};
 }
 
 // Dense n x n table, rebuilt when a material is added (rare).

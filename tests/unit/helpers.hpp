@@ -43,6 +43,42 @@ inline int add_segment(Simulation &s, int body, double x0, double y0, double x1,
 
 inline double disc_mass(double r, double density = 2200.0) { return density * M_PI * r * r; }
 
+// A disc of radius 1 m touching a 4 km segment tilted by theta (rad) 50 m up it, on a body of
+// friction body_mu (and rolling friction body_mu_r), in a simulator of the given effects and one
+// material.
+struct Slope {
+    Simulation sim;
+    double theta;
+    double r = 1.0;
+    Slope(double theta_rad, std::uint32_t effects, const Material &m, double body_mu, double body_mu_r = 0.0)
+        : sim(options(effects)), theta(theta_rad) {
+        sim.add_material(m);
+        const int b = sim.add_body(body_mu);
+        if (body_mu_r > 0) sim.set_body_rolling_friction(b, body_mu_r);
+        const double L = 4000.0;
+        add_segment(sim, b, 0, 0, L * std::cos(theta), L * std::sin(theta));
+        // Touching the slope 50 m up it: centre = contact point + r n, n = (-sin, cos).
+        const double s0 = 50.0;
+        add_disc(sim, s0 * std::cos(theta) - r * std::sin(theta), s0 * std::sin(theta) + r * std::cos(theta), r);
+    }
+    // Velocity down the slope (m/s).
+    double v_down() const {
+        const auto &p = sim.particles();
+        return -(p.vx[0] * std::cos(theta) + p.vy[0] * std::sin(theta));
+    }
+    double s_up() const {
+        const auto &p = sim.particles();
+        return p.x[0] * std::cos(theta) + p.y[0] * std::sin(theta);
+    }
+    // Mean acceleration down the slope over [t, t + T], after a settling transient.
+    double acceleration(double t_settle, double T) {
+        sim.advance(t_settle);
+        const double v1 = v_down();
+        sim.advance(T);
+        return (v_down() - v1) / T;
+    }
+};
+
 // Total mechanical energy: kinetic + elastic + gravitational (J/m).
 inline double mechanical_energy(const Simulation &s) {
     const Diagnostics d = s.diagnostics();

@@ -26,26 +26,10 @@ Material rolling_material(double mu, double mu_r, double kn = 1e9) {
     return m;
 }
 
-struct RollingSlope {
-    Simulation sim;
-    double theta, r = 1.0;
-    RollingSlope(double theta_rad, double mu, double mu_r) : sim(options(kRolling)), theta(theta_rad) {
-        sim.add_material(rolling_material(mu, mu_r));
-        const int b = sim.add_body(mu);
-        sim.set_body_rolling_friction(b, mu_r);
-        const double L = 4000.0;
-        add_segment(sim, b, 0, 0, L * std::cos(theta), L * std::sin(theta));
-        const double s0 = 50.0;
-        add_disc(sim, s0 * std::cos(theta) - r * std::sin(theta), s0 * std::sin(theta) + r * std::cos(theta), r);
-    }
-    double v_down() const {
-        const auto &p = sim.particles();
-        return -(p.vx[0] * std::cos(theta) + p.vy[0] * std::sin(theta));
-    }
-    double s_up() const {
-        const auto &p = sim.particles();
-        return p.x[0] * std::cos(theta) + p.y[0] * std::sin(theta);
-    }
+// Disc and body with the same friction and rolling friction.
+struct RollingSlope : Slope {
+    RollingSlope(double theta_rad, double mu, double mu_r)
+        : Slope(theta_rad, kRolling, rolling_material(mu, mu_r), mu, mu_r) {}
 };
 }  // namespace
 
