@@ -34,7 +34,8 @@ module sedem
   ! ---- effects (bits of sedem_options%effects) ----------------------------------------------
   integer(c_int32_t), parameter, public :: &
     SEDEM_EFFECT_ROTATION = 1, SEDEM_EFFECT_NORMAL_DASHPOT = 2, SEDEM_EFFECT_VISCOUS_DAMPING = 4, &
-    SEDEM_EFFECT_BODY_MOTION = 8, SEDEM_EFFECT_ENERGY_TRACKING = 16, SEDEM_EFFECT_ROLLING_RESISTANCE = 32
+    SEDEM_EFFECT_BODY_MOTION = 8, SEDEM_EFFECT_ENERGY_TRACKING = 16, SEDEM_EFFECT_ROLLING_RESISTANCE = 32, &
+    SEDEM_EFFECT_BONDS = 64
 
   ! ---- instability causes, fields, placements -------------------------------------------------
   integer(c_int32_t), parameter, public :: &
@@ -44,6 +45,7 @@ module sedem
     SEDEM_FIELD_POSITION = 0, SEDEM_FIELD_VELOCITY = 1, SEDEM_FIELD_FORCE = 2, &
     SEDEM_FIELD_RADIUS = 3, SEDEM_FIELD_MASS = 4, SEDEM_FIELD_CREATION_TIME = 5, &
     SEDEM_FIELD_ANGLE = 6, SEDEM_FIELD_ANGULAR_VELOCITY = 7, SEDEM_FIELD_TORQUE = 8
+  integer(c_int32_t), parameter, public :: SEDEM_BOND_BROKE_IN_TENSION = 1, SEDEM_BOND_BROKE_IN_SHEAR = 2
   integer(c_int), parameter, public :: SEDEM_PLACEMENT_SHORELINE = 0, SEDEM_PLACEMENT_WAVE_BASE = 1
   integer(c_int), parameter, public :: &
     SEDEM_ACCURACY_DRAFT = 0, SEDEM_ACCURACY_STANDARD = 1, SEDEM_ACCURACY_REFERENCE = 2
@@ -104,6 +106,15 @@ module sedem
     real(c_double) :: normal_damping_ratio
     real(c_double) :: rolling_friction
     real(c_double) :: rolling_damping_ratio
+  end type
+
+  !> sedem_bond_params (0 stiffness: the pair's contact stiffness; strengths must be set)
+  type, bind(C), public :: sedem_bond_params
+    integer(c_size_t) :: struct_size
+    real(c_double) :: normal_stiffness       ! N/m per m
+    real(c_double) :: shear_stiffness        ! N/m per m
+    real(c_double) :: tensile_strength       ! N per m
+    real(c_double) :: shear_strength         ! N per m
   end type
 
   !> sedem_diagnostics
@@ -248,6 +259,8 @@ module sedem
   public :: sedem_get_segment_count, sedem_get_segments, sedem_get_body_pose
   public :: sedem_add_elements, sedem_get_segment_radii
   public :: sedem_add_discs, sedem_remove_discs, sedem_get_disc_count, sedem_get_lost_count
+  public :: sedem_bond_params_init, sedem_add_bonds, sedem_bond_touching, sedem_get_bond_counts
+  public :: sedem_get_bonds, sedem_get_bond_breaks
   public :: sedem_field_components, sedem_get_field, sedem_get_ids, sedem_get_materials
   public :: sedem_set_time_step, sedem_get_time_step, sedem_get_time_step_limit
   public :: sedem_step, sedem_advance, sedem_get_time, sedem_get_step_count
@@ -452,6 +465,57 @@ module sedem
       import :: c_ptr, c_int, c_int64_t
       type(c_ptr), value :: sim
       integer(c_int64_t), intent(out) :: count
+      integer(c_int) :: status
+    end function
+    subroutine sedem_bond_params_init(params) bind(C, name="sedem_bond_params_init")
+      import :: sedem_bond_params
+      type(sedem_bond_params), intent(inout) :: params
+    end subroutine
+    function sedem_add_bonds(sim, n, ids_a, ids_b, params) bind(C, name="sedem_add_bonds") result(status)
+      import :: c_ptr, c_int, c_int64_t, c_size_t, sedem_bond_params
+      type(c_ptr), value :: sim
+      integer(c_size_t), value :: n
+      integer(c_int64_t), intent(in) :: ids_a(*), ids_b(*)
+      type(sedem_bond_params), intent(in) :: params
+      integer(c_int) :: status
+    end function
+    function sedem_bond_touching(sim, n, ids, partner_material, params, made) &
+        bind(C, name="sedem_bond_touching") result(status)
+      import :: c_ptr, c_int, c_int32_t, c_int64_t, c_size_t, sedem_bond_params
+      type(c_ptr), value :: sim
+      integer(c_size_t), value :: n
+      integer(c_int64_t), intent(in) :: ids(*)
+      integer(c_int32_t), value :: partner_material
+      type(sedem_bond_params), intent(in) :: params
+      integer(c_int64_t), intent(out) :: made
+      integer(c_int) :: status
+    end function
+    function sedem_get_bond_counts(sim, intact, broken, dropped) bind(C, name="sedem_get_bond_counts") result(status)
+      import :: c_ptr, c_int, c_int64_t
+      type(c_ptr), value :: sim
+      integer(c_int64_t), intent(out) :: intact, broken, dropped
+      integer(c_int) :: status
+    end function
+    function sedem_get_bonds(sim, ids, tension, shear_force, created, length, needed) &
+        bind(C, name="sedem_get_bonds") result(status)
+      import :: c_ptr, c_int, c_int64_t, c_double, c_size_t
+      type(c_ptr), value :: sim
+      integer(c_int64_t), intent(out) :: ids(*)
+      real(c_double), intent(out) :: tension(*), shear_force(*), created(*)
+      integer(c_size_t), value :: length
+      integer(c_size_t), intent(out) :: needed
+      integer(c_int) :: status
+    end function
+    function sedem_get_bond_breaks(sim, first, ids, time, xy, force, mode, length, needed) &
+        bind(C, name="sedem_get_bond_breaks") result(status)
+      import :: c_ptr, c_int, c_int32_t, c_int64_t, c_double, c_size_t
+      type(c_ptr), value :: sim
+      integer(c_size_t), value :: first
+      integer(c_int64_t), intent(out) :: ids(*)
+      real(c_double), intent(out) :: time(*), xy(*), force(*)
+      integer(c_int32_t), intent(out) :: mode(*)
+      integer(c_size_t), value :: length
+      integer(c_size_t), intent(out) :: needed
       integer(c_int) :: status
     end function
     function sedem_field_components(field) bind(C, name="sedem_field_components") result(components)
@@ -864,6 +928,11 @@ module sedem
     procedure :: remove_discs => sim_remove_discs
     procedure :: disc_count => sim_disc_count
     procedure :: lost_count => sim_lost_count
+    procedure :: add_bonds => sim_add_bonds
+    procedure :: bond_touching => sim_bond_touching
+    procedure :: bond_counts => sim_bond_counts
+    procedure :: get_bonds => sim_get_bonds
+    procedure :: get_bond_breaks => sim_get_bond_breaks
     procedure :: get_field => sim_get_field
     procedure :: get_positions => sim_get_positions
     procedure :: get_velocities => sim_get_velocities
@@ -1320,6 +1389,85 @@ contains
     integer(c_int) :: st
     call sim_reset(this)
     st = sedem_get_disc_count(this%handle, n)
+  end function
+
+  !> Bond the pairs (ids_a(k), ids_b(k)) with tensile and shear strength (N per m); stiffnesses
+  !> (N/m per m) default to the pair's contact stiffnesses.
+  function sim_add_bonds(this, ids_a, ids_b, tensile_strength, shear_strength, normal_stiffness, shear_stiffness) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_int64_t), intent(in) :: ids_a(:), ids_b(:)
+    real(c_double), intent(in) :: tensile_strength, shear_strength
+    real(c_double), intent(in), optional :: normal_stiffness, shear_stiffness
+    integer(c_int) :: st
+    type(sedem_bond_params) :: p
+    call sim_reset(this)
+    if (size(ids_a) /= size(ids_b)) then
+      st = sim_fail(this, SEDEM_ERR_INVALID_ARGUMENT, 'add_bonds: ids_a and ids_b differ in length')
+      return
+    end if
+    call sedem_bond_params_init(p)
+    p%tensile_strength = tensile_strength
+    p%shear_strength = shear_strength
+    if (present(normal_stiffness)) p%normal_stiffness = normal_stiffness
+    if (present(shear_stiffness)) p%shear_stiffness = shear_stiffness
+    st = sedem_add_bonds(this%handle, int(size(ids_a), c_size_t), ids_a, ids_b, p)
+  end function
+
+  !> Bond every touching pair with a disc among ids (partner_material: -1 any); made: bonds made.
+  function sim_bond_touching(this, ids, partner_material, params, made) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_int64_t), intent(in) :: ids(:)
+    integer(c_int32_t), intent(in) :: partner_material
+    type(sedem_bond_params), intent(in) :: params
+    integer(c_int64_t), intent(out) :: made
+    integer(c_int) :: st
+    call sim_reset(this)
+    st = sedem_bond_touching(this%handle, int(size(ids), c_size_t), ids, partner_material, params, made)
+  end function
+
+  function sim_bond_counts(this, intact, broken, dropped) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_int64_t), intent(out) :: intact, broken, dropped
+    integer(c_int) :: st
+    call sim_reset(this)
+    st = sedem_get_bond_counts(this%handle, intact, broken, dropped)
+  end function
+
+  !> Intact bonds: ids(2, n) (id_a < id_b), tension and shear force (N per m), creation time (s).
+  function sim_get_bonds(this, ids, tension, shear_force, created) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_int64_t), allocatable, intent(out) :: ids(:, :)
+    real(c_double), allocatable, intent(out) :: tension(:), shear_force(:), created(:)
+    integer(c_int) :: st
+    integer(c_int64_t) :: intact, broken, dropped
+    integer(c_size_t) :: n, needed
+    call sim_reset(this)
+    st = sedem_get_bond_counts(this%handle, intact, broken, dropped)
+    if (st /= SEDEM_OK) return
+    n = int(intact, c_size_t)
+    allocate(ids(2, n), tension(n), shear_force(n), created(n))
+    if (n == 0) return
+    st = sedem_get_bonds(this%handle, ids, tension, shear_force, created, n, needed)
+  end function
+
+  !> Breaks from the first-th (0-based) on: ids(2, n), time (s), xy(2, n) (m), force (N per m), mode.
+  function sim_get_bond_breaks(this, first, ids, time, xy, force, mode) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    integer(c_size_t), intent(in) :: first
+    integer(c_int64_t), allocatable, intent(out) :: ids(:, :)
+    real(c_double), allocatable, intent(out) :: time(:), xy(:, :), force(:)
+    integer(c_int32_t), allocatable, intent(out) :: mode(:)
+    integer(c_int) :: st
+    integer(c_int64_t) :: intact, broken, dropped
+    integer(c_size_t) :: n, needed
+    call sim_reset(this)
+    st = sedem_get_bond_counts(this%handle, intact, broken, dropped)
+    if (st /= SEDEM_OK) return
+    n = 0
+    if (int(broken, c_size_t) > first) n = int(broken, c_size_t) - first
+    allocate(ids(2, n), time(n), xy(2, n), force(n), mode(n))
+    if (n == 0) return
+    st = sedem_get_bond_breaks(this%handle, first, ids, time, xy, force, mode, n, needed)
   end function
 
   function sim_lost_count(this, n) result(st)

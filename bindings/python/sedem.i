@@ -120,6 +120,11 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_handle_call(sedem_get_field)
 %sedem_handle_call(sedem_get_ids)
 %sedem_handle_call(sedem_get_materials)
+%sedem_handle_call(sedem_py_add_bonds)
+%sedem_handle_call(sedem_py_bond_touching)
+%sedem_handle_call(sedem_get_bond_counts)
+%sedem_handle_call(sedem_py_get_bonds)
+%sedem_handle_call(sedem_py_get_bond_breaks)
 %sedem_handle_call(sedem_set_time_step)
 %sedem_handle_call(sedem_get_time_step)
 %sedem_handle_call(sedem_get_time_step_limit)
@@ -158,6 +163,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %apply int *OUTPUT { int32_t *material_id, int32_t *body_id, int32_t *first_segment, int32_t *count };
 %apply unsigned int *OUTPUT { uint32_t *effects };
 %apply unsigned long long *OUTPUT { uint64_t *count, uint64_t *steps };
+%apply unsigned long long *OUTPUT { uint64_t *intact, uint64_t *broken, uint64_t *dropped, uint64_t *made };
 %apply size_t *OUTPUT { size_t *count, size_t *needed, size_t *placed };
 %apply double *OUTPUT { double *angle, double *dt, double *dt_limit, double *time, double *t_ka,
                         double *sea_level_m, double *area_placed, double *area_m2_per_ka,
@@ -182,7 +188,9 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
                                           (const double *profile_x, size_t n_px),
                                           (const double *profile_z, size_t n_pz) };
 %apply (int32_t *IN_ARRAY1, size_t DIM1) { (const int32_t *materials, size_t n_materials) };
-%apply (uint64_t *IN_ARRAY1, size_t DIM1) { (const uint64_t *ref_ids, size_t n_ref_ids),
+%apply (uint64_t *IN_ARRAY1, size_t DIM1) { (const uint64_t *ids_a, size_t n_ids_a), (const uint64_t *ids_b, size_t n_ids_b),
+                                            (const uint64_t *ids, size_t n_ids),
+                                            (const uint64_t *ref_ids, size_t n_ref_ids),
                                             (const uint64_t *cur_ids, size_t n_cur_ids) };
 %apply (double *IN_ARRAY2, size_t DIM1, size_t DIM2) {
   (const double *xy, size_t xy_rows, size_t xy_cols), (const double *vxy, size_t vxy_rows, size_t vxy_cols),
@@ -203,6 +211,8 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
   created$argnum = NULL;
 }
 %typemap(freearg) PyObject **new_array { Py_XDECREF(created$argnum); }
+%apply PyObject **new_array { PyObject **new_ids, PyObject **new_a, PyObject **new_b, PyObject **new_c,
+                              PyObject **new_d };
 
 /* ---- fixed two-element members of option structs: set from any 2-sequence, read as a tuple ---- */
 %typemap(in) double PAIR_MEMBER[2] (double pair[2]) {
@@ -239,6 +249,11 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %ignore sedem_add_polyline;
 %ignore sedem_add_elements;
 %ignore sedem_add_discs;
+%ignore sedem_add_bonds;
+%ignore sedem_bond_touching;
+%ignore sedem_get_bonds;
+%ignore sedem_get_bond_breaks;
+%ignore SEDEM_BOND_BREAK_MODE_RESERVED_MAX_;
 %ignore sedem_surface_profile;
 %ignore sedem_surface_profile_of;
 %ignore sedem_measure_front;
@@ -249,6 +264,10 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %rename(add_polyline) sedem_py_add_polyline;
 %rename(add_elements) sedem_py_add_elements;
 %rename(add_discs) sedem_py_add_discs;
+%rename(add_bonds) sedem_py_add_bonds;
+%rename(bond_touching) sedem_py_bond_touching;
+%rename(get_bonds) sedem_py_get_bonds;
+%rename(get_bond_breaks) sedem_py_get_bond_breaks;
 %rename(surface_profile) sedem_py_surface_profile;
 %rename(surface_profile_of) sedem_py_surface_profile_of;
 %rename(measure_front) sedem_py_measure_front;
@@ -269,6 +288,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %enddef
 %sedem_init_constructor(sedem_options)
 %sedem_init_constructor(sedem_material)
+%sedem_init_constructor(sedem_bond_params)
 %sedem_init_constructor(sedem_diagnostics)
 %sedem_init_constructor(sedem_instability)
 %sedem_init_constructor(sedem_package)
@@ -329,6 +349,55 @@ static sedem_status sedem_py_surface_profile(const sedem_sim *sim, const double 
     *new_array = sedem_py_new_array(1, n_x, 0, NPY_DOUBLE);
     if (!*new_array) return SEDEM_PY_ERROR_SET;
     return sedem_surface_profile(sim, n_x, x, (double *)PyArray_DATA((PyArrayObject *)*new_array));
+}
+
+/* add_bonds(sim, ids_a[n], ids_b[n], params) */
+static sedem_status sedem_py_add_bonds(sedem_sim *sim, const uint64_t *ids_a, size_t n_ids_a, const uint64_t *ids_b,
+                                       size_t n_ids_b, const sedem_bond_params *params) {
+    if (n_ids_b != n_ids_a) return sedem_py_value_error("add_bonds", "ids_a and ids_b differ in length", n_ids_a, n_ids_b);
+    return sedem_add_bonds(sim, n_ids_a, ids_a, ids_b, params);
+}
+
+/* bond_touching(sim, ids[n], partner_material, params) -> made */
+static sedem_status sedem_py_bond_touching(sedem_sim *sim, const uint64_t *ids, size_t n_ids, int32_t partner_material,
+                                           const sedem_bond_params *params, uint64_t *made) {
+    return sedem_bond_touching(sim, n_ids, ids, partner_material, params, made);
+}
+
+/* get_bonds(sim) -> ids[n, 2] (uint64), tension[n], shear_force[n], created[n] */
+static sedem_status sedem_py_get_bonds(const sedem_sim *sim, PyObject **new_ids, PyObject **new_a, PyObject **new_b,
+                                       PyObject **new_c) {
+    uint64_t n = 0, broken = 0, dropped = 0;
+    sedem_status st = sedem_get_bond_counts(sim, &n, &broken, &dropped);
+    if (st != SEDEM_OK) return st;
+    *new_ids = sedem_py_new_array(2, (size_t)n, 2, NPY_UINT64);
+    *new_a = sedem_py_new_array(1, (size_t)n, 0, NPY_DOUBLE);
+    *new_b = sedem_py_new_array(1, (size_t)n, 0, NPY_DOUBLE);
+    *new_c = sedem_py_new_array(1, (size_t)n, 0, NPY_DOUBLE);
+    if (!*new_ids || !*new_a || !*new_b || !*new_c) return SEDEM_PY_ERROR_SET;
+    size_t needed = 0;
+    return sedem_get_bonds(sim, (uint64_t *)PyArray_DATA((PyArrayObject *)*new_ids),
+                           (double *)PyArray_DATA((PyArrayObject *)*new_a), (double *)PyArray_DATA((PyArrayObject *)*new_b),
+                           (double *)PyArray_DATA((PyArrayObject *)*new_c), (size_t)n, &needed);
+}
+
+/* get_bond_breaks(sim, first) -> ids[n, 2] (uint64), time[n], xy[n, 2], force[n], mode[n] (int32) */
+static sedem_status sedem_py_get_bond_breaks(const sedem_sim *sim, size_t first, PyObject **new_ids, PyObject **new_a,
+                                             PyObject **new_b, PyObject **new_c, PyObject **new_d) {
+    size_t n = 0;
+    sedem_status st = sedem_get_bond_breaks(sim, first, NULL, NULL, NULL, NULL, NULL, 0, &n);
+    if (st != SEDEM_OK && st != SEDEM_ERR_BUFFER_TOO_SMALL) return st;
+    *new_ids = sedem_py_new_array(2, n, 2, NPY_UINT64);
+    *new_a = sedem_py_new_array(1, n, 0, NPY_DOUBLE);
+    *new_b = sedem_py_new_array(2, n, 2, NPY_DOUBLE);
+    *new_c = sedem_py_new_array(1, n, 0, NPY_DOUBLE);
+    *new_d = sedem_py_new_array(1, n, 0, NPY_INT32);
+    if (!*new_ids || !*new_a || !*new_b || !*new_c || !*new_d) return SEDEM_PY_ERROR_SET;
+    return sedem_get_bond_breaks(sim, first, (uint64_t *)PyArray_DATA((PyArrayObject *)*new_ids),
+                                 (double *)PyArray_DATA((PyArrayObject *)*new_a),
+                                 (double *)PyArray_DATA((PyArrayObject *)*new_b),
+                                 (double *)PyArray_DATA((PyArrayObject *)*new_c),
+                                 (int32_t *)PyArray_DATA((PyArrayObject *)*new_d), n, &n);
 }
 
 /* surface_profile_of(disc_xz[n, 2], radii[n], segments[m, 4], x[k]) -> z[k] */

@@ -110,7 +110,11 @@ typedef enum sedem_effect {
      * spring with a dashpot; docs/physics.md), strength given per material and per body as a
      * rolling friction coefficient. Needs SEDEM_EFFECT_ROTATION (sedem_create refuses it alone).
      * Keeps one more double of history per contact. */
-    SEDEM_EFFECT_ROLLING_RESISTANCE = 1u << 5
+    SEDEM_EFFECT_ROLLING_RESISTANCE = 1u << 5,
+    /* Breakable elastic bonds between discs (cohesion; paper eq. 1; docs/physics.md): made by
+     * sedem_add_bonds or sedem_bond_touching, broken irreversibly at their tensile or shear
+     * strength (sedem_get_bond_breaks), never made by contact. Off: no bond memory at all. */
+    SEDEM_EFFECT_BONDS = 1u << 6
 } sedem_effect;
 
 /* ---------------------------------------------------------------------------------------------
@@ -333,6 +337,69 @@ SEDEM_API sedem_status sedem_get_ids(const sedem_sim *sim, uint64_t *out, size_t
                                      size_t *needed);
 SEDEM_API sedem_status sedem_get_materials(const sedem_sim *sim, int32_t *out, size_t length,
                                            size_t *needed);
+
+/* ---------------------------------------------------------------------------------------------
+ * Bonds (SEDEM_EFFECT_BONDS; docs/physics.md): breakable elastic springs between two discs,
+ * paper eq. 1. A bond pulls its discs together with K_bn (r - R) when their centre distance r
+ * exceeds R = r_a + r_b (compression stays the contact law's), and resists their relative
+ * tangential displacement u_s since it was made with a shear force K_bs u_s (in parallel with the
+ * frictional contact). It breaks, for good, when its tension reaches its tensile strength T (at
+ * r_0 = R + T / K_bn) or its shear force reaches its shear strength S; a contact never makes one.
+ * Bonds transmit no moment. A bond of a disc that is removed or lost goes with it (counted as
+ * dropped, not broken). The time-step bound includes the stiffest bond.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct sedem_bond_params {
+    size_t struct_size;       /* sizeof(sedem_bond_params); set by sedem_bond_params_init */
+    double normal_stiffness;  /* K_bn >= 0, N/m per metre; 0 (default): the pair's contact K_n */
+    double shear_stiffness;   /* K_bs >= 0, N/m per metre; 0 (default): the pair's contact K_s */
+    double tensile_strength;  /* T > 0, N per metre; no default (0 is refused) */
+    double shear_strength;    /* S > 0, N per metre; no default (0 is refused) */
+} sedem_bond_params;
+
+SEDEM_API void sedem_bond_params_init(sedem_bond_params *params);
+
+/* Bond n pairs of discs (ids_a[k], ids_b[k]): distinct existing discs not already bonded, each
+ * pair once. The discs need not touch (a pair farther apart than r_0 breaks at the next step).
+ * Any bad pair refuses the whole call. SEDEM_ERR_EFFECT_OFF without SEDEM_EFFECT_BONDS;
+ * SEDEM_ERR_UNSTABLE_TIME_STEP if the bonds' stiffness would make an explicit time step unstable. */
+SEDEM_API sedem_status sedem_add_bonds(sedem_sim *sim, size_t n, const uint64_t *ids_a,
+                                       const uint64_t *ids_b, const sedem_bond_params *params);
+
+/* Bond every pair of discs in contact now (r <= R) of which at least one is among ids[n] and any
+ * disc not among them is of material partner_material (-1: any material), skipping pairs already
+ * bonded (so a broken bond is not made again by calling this for new discs). The number of bonds
+ * made is written to *made when made is not NULL. */
+SEDEM_API sedem_status sedem_bond_touching(sedem_sim *sim, size_t n, const uint64_t *ids,
+                                           int32_t partner_material,
+                                           const sedem_bond_params *params, uint64_t *made);
+
+/* Bonds intact now, broken so far, and dropped with their discs so far. */
+SEDEM_API sedem_status sedem_get_bond_counts(const sedem_sim *sim, uint64_t *intact,
+                                             uint64_t *broken, uint64_t *dropped);
+
+/* The intact bonds in ascending (id_a, id_b) order, id_a < id_b, into buffers that hold
+ * `length` bonds: ids[2 length] (id_a, id_b per bond), and per bond the tension and the shear
+ * force of the last force evaluation (N per metre) and the model time it was made (s). A buffer
+ * that is NULL is skipped; *needed = the number of intact bonds. */
+SEDEM_API sedem_status sedem_get_bonds(const sedem_sim *sim, uint64_t *ids, double *tension,
+                                       double *shear_force, double *created, size_t length,
+                                       size_t *needed);
+
+typedef enum sedem_bond_break_mode {
+    SEDEM_BOND_BROKE_IN_TENSION = 1,  /* its tension reached its tensile strength */
+    SEDEM_BOND_BROKE_IN_SHEAR = 2,    /* its shear force reached its shear strength */
+    SEDEM_BOND_BREAK_MODE_RESERVED_MAX_ = 0x7fffffff
+} sedem_bond_break_mode;
+
+/* The breaks from the first-th on (0: all; a host that reads as it goes passes the count it has
+ * read), in order of time, into buffers that hold `length` breaks: ids[2 length] (id_a, id_b),
+ * per break the model time (s), the midpoint of the two centres xy[2 length] (m), the force it
+ * broke at (N per metre) and its sedem_bond_break_mode. A NULL buffer is skipped; *needed = the
+ * number of breaks from first on (0 when first is beyond the last). The elastic energy a bond
+ * held when it broke counts as dissipated energy (sedem_diagnostics). */
+SEDEM_API sedem_status sedem_get_bond_breaks(const sedem_sim *sim, size_t first, uint64_t *ids,
+                                             double *time, double *xy, double *force,
+                                             int32_t *mode, size_t length, size_t *needed);
 
 /* ---------------------------------------------------------------------------------------------
  * Time stepping

@@ -474,6 +474,92 @@ SEDEM_API sedem_status sedem_get_materials(const sedem_sim *sim, int32_t *out, s
     });
 }
 
+// --- bonds ----------------------------------------------------------------------------------------
+SEDEM_API void sedem_bond_params_init(sedem_bond_params *p) {
+    if (!p) return;
+    *p = sedem_bond_params{};
+    p->struct_size = sizeof *p;
+}
+
+namespace {
+sedem::bond::Params bond_params(const char *fn, const sedem_bond_params *p) {
+    require(fn, p);
+    require_struct(fn, p->struct_size, sizeof(sedem_bond_params));
+    return {p->normal_stiffness, p->shear_stiffness, p->tensile_strength, p->shear_strength};
+}
+// Any of a getter's buffers may be NULL (skipped); those given must hold what is needed.
+void require_optional(const char *fn, const char *what, std::size_t length, std::size_t need, std::size_t *needed) {
+    if (needed) *needed = need;
+    if (length < need)
+        sedem::fail(SEDEM_ERR_BUFFER_TOO_SMALL, fn, ": buffers hold ", length, " ", what, ", ", need, " needed");
+}
+}  // namespace
+
+SEDEM_API sedem_status sedem_add_bonds(sedem_sim *sim, size_t n, const uint64_t *ids_a, const uint64_t *ids_b,
+                                       const sedem_bond_params *params) {
+    SEDEM_HANDLE("sedem_add_bonds");
+    return guard(sim, [&] {
+        const sedem::bond::Params p = bond_params("sedem_add_bonds", params);
+        if (n > 0) require("sedem_add_bonds", ids_a, ids_b);
+        in_context("sedem_add_bonds", [&] { sim->sim.add_bonds(n, ids_a, ids_b, p); });
+    });
+}
+
+SEDEM_API sedem_status sedem_bond_touching(sedem_sim *sim, size_t n, const uint64_t *ids, int32_t partner_material,
+                                           const sedem_bond_params *params, uint64_t *made) {
+    SEDEM_HANDLE("sedem_bond_touching");
+    return guard(sim, [&] {
+        const sedem::bond::Params p = bond_params("sedem_bond_touching", params);
+        if (n > 0) require("sedem_bond_touching", ids);
+        std::uint64_t m = 0;
+        in_context("sedem_bond_touching", [&] { m = sim->sim.bond_touching(n, ids, partner_material, p); });
+        if (made) *made = m;
+    });
+}
+
+SEDEM_API sedem_status sedem_get_bond_counts(const sedem_sim *sim, uint64_t *intact, uint64_t *broken, uint64_t *dropped) {
+    SEDEM_HANDLE("sedem_get_bond_counts");
+    return guard(sim, [&] {
+        require("sedem_get_bond_counts", intact, broken, dropped);
+        *intact = sim->sim.bonds().size();
+        *broken = sim->sim.bond_breaks().size();
+        *dropped = sim->sim.bonds_dropped();
+    });
+}
+
+SEDEM_API sedem_status sedem_get_bonds(const sedem_sim *sim, uint64_t *ids, double *tension, double *shear_force,
+                                       double *created, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_get_bonds");
+    return guard(sim, [&] {
+        const sedem::BondStore &b = sim->sim.bonds();
+        require_optional("sedem_get_bonds", "bonds", length, b.size(), needed);
+        for (std::size_t k = 0; k < b.size(); ++k) {
+            if (ids) { ids[2 * k] = b.id_a[k]; ids[2 * k + 1] = b.id_b[k]; }
+            if (tension) tension[k] = b.tension[k];
+            if (shear_force) shear_force[k] = b.shear_force[k];
+            if (created) created[k] = b.created[k];
+        }
+    });
+}
+
+SEDEM_API sedem_status sedem_get_bond_breaks(const sedem_sim *sim, size_t first, uint64_t *ids, double *time, double *xy,
+                                             double *force, int32_t *mode, size_t length, size_t *needed) {
+    SEDEM_HANDLE("sedem_get_bond_breaks");
+    return guard(sim, [&] {
+        const auto &br = sim->sim.bond_breaks();
+        const std::size_t from = std::min(first, br.size()), n = br.size() - from;
+        require_optional("sedem_get_bond_breaks", "breaks", length, n, needed);
+        for (std::size_t k = 0; k < n; ++k) {
+            const sedem::BondBreak &e = br[from + k];
+            if (ids) { ids[2 * k] = e.a; ids[2 * k + 1] = e.b; }
+            if (time) time[k] = e.time;
+            if (xy) { xy[2 * k] = e.x; xy[2 * k + 1] = e.y; }
+            if (force) force[k] = e.force;
+            if (mode) mode[k] = e.mode;
+        }
+    });
+}
+
 // --- time -----------------------------------------------------------------------------------------
 SEDEM_API sedem_status sedem_set_time_step(sedem_sim *sim, double dt) {
     SEDEM_HANDLE("sedem_set_time_step");

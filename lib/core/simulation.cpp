@@ -56,6 +56,7 @@ Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
     walls_.start.assign(1, 0);
     pairs_.history_size = walls_.history_size = contact_history_size(o.effects);
     elastic_energy_ = elastic_energy_table_[o.effects];
+    if (o.effects & effect::bonds) bonds_.pending.resize(static_cast<std::size_t>(threads_));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -211,10 +212,18 @@ double Simulation::rolling_friction_max() const {
     return mu_r;
 }
 
+// With bonds: a bond's normal spring acts only in tension, where the contact's does not, and its
+// shear spring in parallel with the contact's, so the bound takes the stiffest bond's normal
+// spring and the sum of the stiffest shear springs.
 double Simulation::stiffness_bound() const {
     const double mu_r = rolling_friction_max();
-    double k = 0.0;
-    for (const auto &m : materials_) k = std::max(k, material_stiffness(m, mu_r));
+    double k = 0.0, ks = 0.0;
+    for (const auto &m : materials_) {
+        k = std::max(k, material_stiffness(m, mu_r));
+        ks = std::max(ks, m.shear_stiffness);
+    }
+    if (bonds_.kn_max > 0 || bonds_.ks_max > 0)
+        k = std::max({k, bonds_.kn_max, ((opt_.effects & effect::rotation) ? 3.0 : 1.0) * (ks + bonds_.ks_max)});
     return k;
 }
 
@@ -312,6 +321,18 @@ void Simulation::remove_discs(std::size_t n, const std::uint64_t *ids) {
         for (std::size_t i = 0; i < p_.size(); ++i)
             if (!keep[i]) dissipated_removed_ += p_.dissipated[i];
     snapshot_history();  // the lists refer to rows that compaction is about to move
+    if (bonds_.size() > 0) {
+        std::vector<std::uint64_t> gone;
+        for (std::size_t i = 0; i < p_.size(); ++i)
+            if (!keep[i]) gone.push_back(p_.id[i]);
+        std::sort(gone.begin(), gone.end());
+        const std::size_t before = bonds_.size();
+        bonds_.compact([&](std::size_t k) {
+            return !std::binary_search(gone.begin(), gone.end(), bonds_.id_a[k]) &&
+                   !std::binary_search(gone.begin(), gone.end(), bonds_.id_b[k]);
+        });
+        bonds_dropped_ += before - bonds_.size();
+    }
     p_.compact(keep);
     lists_valid_ = false;
     forces_valid_ = false;
@@ -760,6 +781,159 @@ void Simulation::rebuild() {
     id_order_valid_ = false;
     lists_valid_ = true;
     ++rebuilds_;
+    if (opt_.effects & effect::bonds) refresh_bonds();
+}
+
+// ---------------------------------------------------------------------------------------------
+void Simulation::settle_bonds() {
+    std::size_t found = 0;
+    for (const auto &v : bonds_.pending) found += v.size();
+    if (found == 0) return;
+    const std::size_t first = bond_breaks_.size();
+    for (auto &v : bonds_.pending) {
+        bond_breaks_.insert(bond_breaks_.end(), v.begin(), v.end());
+        v.clear();
+    }
+    // Threads share the bonds by the team size: sorted, the record does not depend on it.
+    std::sort(bond_breaks_.begin() + static_cast<std::ptrdiff_t>(first), bond_breaks_.end());
+    for (std::size_t k = first; k < bond_breaks_.size(); ++k) bond_released_ += bond_breaks_[k].energy;
+    bonds_.compact([this](std::size_t k) { return bonds_.state[k] == bond::intact; });
+    bonds_.index(p_.size(), p_.rotation);
+}
+
+void Simulation::refresh_bonds() {
+    settle_bonds();
+    if (bonds_.size() == 0) {
+        if (!bonds_.row_start.empty()) bonds_.index(p_.size(), p_.rotation);
+        return;
+    }
+    const auto &order = id_order();
+    auto row_of = [&](std::uint64_t id) -> std::int64_t {
+        auto it = std::lower_bound(order.begin(), order.end(), id,
+                                   [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
+        return it != order.end() && p_.id[*it] == id ? static_cast<std::int64_t>(*it) : -1;
+    };
+    const std::size_t before = bonds_.size();
+    std::vector<char> present(before);
+    for (std::size_t k = 0; k < before; ++k) {
+        const std::int64_t ra = row_of(bonds_.id_a[k]), rb = row_of(bonds_.id_b[k]);
+        present[k] = ra >= 0 && rb >= 0;
+        if (present[k]) {
+            bonds_.row_a[k] = static_cast<std::uint32_t>(ra);
+            bonds_.row_b[k] = static_cast<std::uint32_t>(rb);
+        }
+    }
+    bonds_.compact([&present](std::size_t k) { return present[k] != 0; });
+    bonds_dropped_ += before - bonds_.size();
+    bonds_.index(p_.size(), p_.rotation);
+}
+
+bond::Params Simulation::resolve_bond(std::uint64_t ra, std::uint64_t rb, const bond::Params &spec) const {
+    const ContactParams &cp = table_(p_.material[ra], p_.material[rb]);
+    bond::Params q = spec;
+    if (q.kn == 0) q.kn = cp.kn;
+    if (q.ks == 0) q.ks = cp.ks;
+    return q;
+}
+
+namespace {
+void check_bond_spec(const bond::Params &p) {
+    auto check = [](const char *name, double v, bool zero_ok) {
+        if (!finite(v) || v < 0 || (!zero_ok && v == 0))
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "bond ", name, " must be finite and ", zero_ok ? ">= 0 (0: the contact's)" : "> 0",
+                 ", got ", v);
+    };
+    check("normal_stiffness (N/m)", p.kn, true);
+    check("shear_stiffness (N/m)", p.ks, true);
+    check("tensile_strength (N/m)", p.tensile, false);
+    check("shear_strength (N/m)", p.shear, false);
+}
+}  // namespace
+
+void Simulation::add_bonds(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec) {
+    if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
+    check_bond_spec(spec);
+    if (n == 0) return;
+    settle_bonds();
+    const auto &order = id_order();
+    auto row_of = [&](std::size_t k, std::uint64_t id) {
+        auto it = std::lower_bound(order.begin(), order.end(), id,
+                                   [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
+        if (it == order.end() || p_.id[*it] != id) fail(SEDEM_ERR_UNKNOWN_ID, "bond ", k, ": unknown disc id ", id);
+        return static_cast<std::uint64_t>(*it);
+    };
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
+    std::vector<bond::Params> params(n);
+    double kn = bonds_.kn_max, ks = bonds_.ks_max;
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint64_t ra = row_of(k, a[k]), rb = row_of(k, b[k]);
+        if (a[k] == b[k]) fail(SEDEM_ERR_INVALID_ARGUMENT, "bond ", k, ": disc ", a[k], " cannot bond to itself");
+        keys[k] = {std::min(a[k], b[k]), std::max(a[k], b[k])};
+        if (bonds_.find(keys[k].first, keys[k].second) < bonds_.size())
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "bond ", k, ": discs ", keys[k].first, " and ", keys[k].second, " are already bonded");
+        params[k] = resolve_bond(ra, rb, spec);
+        kn = std::max(kn, params[k].kn);
+        ks = std::max(ks, params[k].ks);
+    }
+    {
+        auto sorted = keys;
+        std::sort(sorted.begin(), sorted.end());
+        auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+        if (dup != sorted.end())
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "bonds: the pair of discs ", dup->first, " and ", dup->second, " is given twice");
+    }
+    {  // the time-step bound with these bonds
+        const double keep_kn = bonds_.kn_max, keep_ks = bonds_.ks_max;
+        bonds_.kn_max = kn;
+        bonds_.ks_max = ks;
+        const double k = stiffness_bound();
+        bonds_.kn_max = keep_kn;
+        bonds_.ks_max = keep_ks;
+        check_explicit_step(k, "these bonds would make");
+    }
+    for (std::size_t k = 0; k < n; ++k) bonds_.push(keys[k].first, keys[k].second, params[k], time_);
+    bonds_.sort();
+    if (lists_valid_) refresh_bonds();
+    forces_valid_ = false;
+}
+
+std::uint64_t Simulation::bond_touching(std::size_t n, const std::uint64_t *ids, std::int32_t partner_material,
+                                        const bond::Params &spec) {
+    if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
+    check_bond_spec(spec);
+    if (partner_material < -1 || partner_material >= material_count())
+        fail(SEDEM_ERR_UNKNOWN_ID, "bond_touching: unknown partner material id ", partner_material, " (", material_count(),
+             " materials; -1 = any)");
+    if (n == 0 || p_.size() == 0) return 0;
+    std::vector<std::uint64_t> listed(ids, ids + n);
+    std::sort(listed.begin(), listed.end());
+    {
+        const auto &order = id_order();
+        for (std::uint64_t id : listed) {
+            auto it = std::lower_bound(order.begin(), order.end(), id,
+                                       [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
+            if (it == order.end() || p_.id[*it] != id) fail(SEDEM_ERR_UNKNOWN_ID, "bond_touching: unknown disc id ", id);
+        }
+    }
+    if (!lists_valid_) rebuild();  // every pair within reach of touching is in the fresh lists
+    settle_bonds();
+    auto is_listed = [&listed](std::uint64_t id) { return std::binary_search(listed.begin(), listed.end(), id); };
+    std::vector<std::uint64_t> a, b;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
+        const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], R = p_.radius[i] + p_.radius[j];
+        if (dx * dx + dy * dy > R * R) continue;
+        const bool li = is_listed(p_.id[i]), lj = is_listed(p_.id[j]);
+        if (!li && !lj) continue;
+        if (partner_material >= 0 && ((!li && p_.material[i] != partner_material) || (!lj && p_.material[j] != partner_material)))
+            continue;
+        const std::uint64_t lo = std::min(p_.id[i], p_.id[j]), hi = std::max(p_.id[i], p_.id[j]);
+        if (bonds_.find(lo, hi) < bonds_.size()) continue;
+        a.push_back(lo);
+        b.push_back(hi);
+    }
+    add_bonds(a.size(), a.data(), b.data(), spec);
+    return a.size();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -774,6 +948,10 @@ struct Simulation::Checkpoint {
     bool lists_valid = false, forces_valid = false;
     std::vector<PairHistory> hist_pairs;
     std::vector<WallHistory> hist_walls;
+    BondStore bonds;
+    std::size_t bond_breaks = 0;
+    double bond_released = 0;
+    std::uint64_t bonds_dropped = 0;
     bool saved = false;  // holds a whole state (the first save of a run copies everything)
 };
 
@@ -800,6 +978,12 @@ void Simulation::save_checkpoint(Checkpoint &c) const {
     c.time = time_; c.skin = skin_; c.dissipated_removed = dissipated_removed_;
     c.steps = steps_; c.lost = lost_; c.rebuilds = rebuilds_;
     c.lists_valid = lists_valid_; c.forces_valid = forces_valid_;
+    if (opt_.effects & effect::bonds) {
+        c.bonds = bonds_;
+        c.bond_breaks = bond_breaks_.size();
+        c.bond_released = bond_released_;
+        c.bonds_dropped = bonds_dropped_;
+    }
 }
 
 void Simulation::restore_checkpoint(const Checkpoint &c) {
@@ -808,6 +992,13 @@ void Simulation::restore_checkpoint(const Checkpoint &c) {
     steps_ = c.steps; lost_ = c.lost; rebuilds_ = c.rebuilds;
     lists_valid_ = c.lists_valid; forces_valid_ = c.forces_valid;
     hist_pairs_ = c.hist_pairs; hist_walls_ = c.hist_walls;
+    if (opt_.effects & effect::bonds) {
+        bonds_ = c.bonds;
+        for (auto &v : bonds_.pending) v.clear();
+        bond_breaks_.resize(c.bond_breaks);
+        bond_released_ = c.bond_released;
+        bonds_dropped_ = c.bonds_dropped;
+    }
     id_order_valid_ = false;
 }
 
@@ -1033,6 +1224,7 @@ void Simulation::run_unguarded(std::uint64_t n, double dt) {
         forces_valid_ = true;
     }
     if (n > 0) step_fn_(*this, n, dt);
+    if (opt_.effects & effect::bonds) settle_bonds();
 }
 
 void Simulation::step(std::uint64_t n) {
@@ -1096,15 +1288,20 @@ Diagnostics Simulation::diagnostics() const {
                 d.max_overlap_ratio = std::max(d.max_overlap_ratio, g.overlap / p_.radius[i]);
             }
     }
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        const std::uint32_t i = bonds_.row_a[k], j = bonds_.row_b[k];
+        const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+        d.elastic += bond::energy(std::sqrt(dx * dx + dy * dy), p_.radius[i] + p_.radius[j], bonds_.us[k], bonds_.params[k]);
+    }
     d.dissipation_tracked = p_.energy;
     if (p_.energy) {
-        d.dissipated = dissipated_removed_;
+        d.dissipated = dissipated_removed_ + bond_released_;
         for (double v : p_.dissipated) d.dissipated += v;
     } else {
         d.dissipated = NAN;
     }
     d.rebuilds = rebuilds_;
-    d.memory_bytes = p_.memory_bytes() + pairs_.memory_bytes() + walls_.memory_bytes() + segments_.memory_bytes();
+    d.memory_bytes = p_.memory_bytes() + pairs_.memory_bytes() + walls_.memory_bytes() + segments_.memory_bytes() + bonds_.memory_bytes();
     return d;
 }
 

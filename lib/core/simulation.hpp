@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "boundaries/bodies.hpp"
+#include "core/bonds.hpp"
 #include "core/contacts.hpp"
 #include "core/particles.hpp"
 #include "physics/effects.hpp"
@@ -82,6 +83,22 @@ public:
     // Rows in ascending id order (cached until rows change).
     const std::vector<std::uint32_t> &id_order() const;
 
+    // Bonds (the bonds effect). A stiffness or strength of 0 in spec takes the default: the
+    // stiffnesses of the pair's contact (the material table), no strength (must be given).
+    // add_bonds bonds n pairs (a[k], b[k]) of existing distinct discs not already bonded; it
+    // refuses the whole call for any bad pair. bond_touching bonds every pair in contact
+    // (overlap >= 0) of which at least one disc is listed and every unlisted disc is of material
+    // partner_material (any with -1), skipping pairs already bonded; returns the bonds made.
+    void add_bonds(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec);
+    std::uint64_t bond_touching(std::size_t n, const std::uint64_t *ids, std::int32_t partner_material,
+                                const bond::Params &spec);
+    // Intact bonds, sorted by (id_a, id_b), with the forces of the last evaluation.
+    const BondStore &bonds() const { return bonds_; }
+    // Every break so far, in order of time (then ids).
+    const std::vector<BondBreak> &bond_breaks() const { return bond_breaks_; }
+    // Bonds dropped because a disc of theirs was removed or lost (not breaks).
+    std::uint64_t bonds_dropped() const { return bonds_dropped_; }
+
     // Time
     void set_time_step(double dt);  // 0 = automatic
     double time_step() const;
@@ -137,6 +154,11 @@ private:
     bool check_state(double speed_ref, Instability &found, double &speed_max) const;
     double max_speed() const;
     void rebuild();
+    // Bonds: rows of their discs looked up again (bonds of discs no longer present dropped) and
+    // each row's bonds listed; breaks found by the passes moved to bond_breaks_.
+    void refresh_bonds();
+    void settle_bonds();
+    bond::Params resolve_bond(std::uint64_t a_row, std::uint64_t b_row, const bond::Params &spec) const;
     void snapshot_history();  // key live contacts by disc ids before rows change
     // Whether a disc that moved max_disc_disp (m) since the last build, or a wall segment that
     // moved segment_disp (m; segment_displacement()), may have closed the skin.
@@ -165,6 +187,10 @@ private:
     std::vector<Body> bodies_;
     BodyArrays body_arrays_;  // bodies_ as arrays for the force pass, refreshed by each pass with walls
     Segments segments_;
+    BondStore bonds_;  // empty without the bonds effect
+    std::vector<BondBreak> bond_breaks_;
+    double bond_released_ = 0.0;  // elastic energy of broken bonds (J/m), counted as dissipated
+    std::uint64_t bonds_dropped_ = 0;
 
     double time_ = 0.0;
     std::uint64_t steps_ = 0;

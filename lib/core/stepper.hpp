@@ -424,6 +424,50 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         escaped = esc;
     }
 
+    // The bonds' forces of the current positions (physics/bond.hpp), every thread of the region
+    // taking a fixed share of the bonds; the closing barrier makes every force visible to the
+    // blocks, which add each row's bonds in its fixed order (pass_share). A bond that breaks
+    // exerts nothing from this evaluation on; its break is kept in the thread's pending list.
+    static void bond_pass(Simulation &s, double dt_incr) {
+        BondStore &bs = s.bonds_;
+        const ParticleStore &p = s.p_;
+        const std::int64_t nb = static_cast<std::int64_t>(bs.size());
+        const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
+        const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
+        const double *__restrict rad = p.radius.data(), *__restrict omega = p.omega.data();
+        const std::uint32_t *__restrict ra = bs.row_a.data(), *__restrict rb = bs.row_b.data();
+        std::vector<BondBreak> &found = bs.pending[static_cast<std::size_t>(omp_get_thread_num())];
+        const double time = s.time_;
+#pragma omp for schedule(static)
+        for (std::int64_t kk = 0; kk < nb; ++kk) {
+            const std::size_t k = static_cast<std::size_t>(kk);
+            if (bs.state[k] != bond::intact) continue;  // broke earlier in this run: all zero
+            const std::uint32_t i = ra[k], j = rb[k];
+            const double dx = x[j] - x[i], dy = y[j] - y[i];
+            const double d = std::sqrt(mul_add(dx, dx, dy * dy));
+            const double inv = d > 0.0 ? 1.0 / d : 0.0;
+            const double nx = d > 0.0 ? dx * inv : 1.0, ny = d > 0.0 ? dy * inv : 0.0;
+            const double tx = -ny, ty = nx;
+            double vt = mul_add(vx[j] - vx[i], tx, (vy[j] - vy[i]) * ty);
+            if constexpr (E::rotation) vt -= mul_add(omega[i], rad[i], omega[j] * rad[j]);
+            double fn, fs, tension, shear;
+            const bond::Mode m = bond::evaluate(d, rad[i] + rad[j], bs.us[k], vt * dt_incr, bs.params[k], fn, fs, tension, shear);
+            bs.f[2 * k] = mul_add(fn, nx, fs * tx);
+            bs.f[2 * k + 1] = mul_add(fn, ny, fs * ty);
+            if constexpr (E::rotation) { bs.ta[k] = rad[i] * fs; bs.tb[k] = rad[j] * fs; }
+            bs.tension[k] = fn;
+            bs.shear_force[k] = fs;
+            if (m != bond::intact) {
+                bs.state[k] = m;
+                const bond::Params &q = bs.params[k];
+                const double stretch = d - rad[i] - rad[j] > 0.0 ? d - rad[i] - rad[j] : 0.0;
+                const double energy = 0.5 * q.kn * stretch * stretch + 0.5 * q.ks * bs.us[k] * bs.us[k];
+                found.push_back({bs.id_a[k], bs.id_b[k], time, 0.5 * (x[i] + x[j]), 0.5 * (y[i] + y[j]),
+                                 m == bond::tension ? tension : shear, energy, static_cast<std::uint8_t>(m)});
+            }
+        }
+    }
+
     // The pass's blocks (none before the first build).
     static std::int64_t block_count(const Simulation &s) {
         return s.pairs_.block_late.empty() ? 0 : static_cast<std::int64_t>(s.pairs_.block_start.size()) - 1;
@@ -470,6 +514,9 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         const std::uint32_t *__restrict block_start = pl.block_start.data();
         const std::int64_t nblocks = block_count(s);
         const std::size_t max_rows = pl.max_block_rows;
+        const bool bonded = E::bonds && s.bonds_.size() > 0;
+        if constexpr (E::bonds)
+            if (bonded) bond_pass(s, dt_incr);  // ends in a barrier
         {
             // This thread's slice of the scratch: the block's pair forces, then its accumulators.
             double *const scratch = pl.scratch.data() + pl.scratch_stride * static_cast<std::size_t>(omp_get_thread_num());
@@ -546,6 +593,25 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                             if constexpr (E::rotation) acc_t[i - r0] += wt.t[w - w0];
                             if constexpr (E::energy) disc_diss[i] += wt.diss[w - w0];
                         }
+                    }
+                }
+                // 3b. Bond forces of the block's rows, each row's bonds in their fixed order.
+                if constexpr (E::bonds) {
+                    if (bonded) {
+                        const std::uint32_t *__restrict bstart = s.bonds_.row_start.data(), *__restrict bent = s.bonds_.row_entry.data();
+                        const vec2 *__restrict bf2 = reinterpret_cast<const vec2 *>(s.bonds_.f.data());
+                        const double *__restrict bta = s.bonds_.ta.data(), *__restrict btb = s.bonds_.tb.data();
+                        for (std::uint32_t r = r0; r < r1; ++r)
+                            for (std::uint32_t e = bstart[r]; e < bstart[r + 1]; ++e) {
+                                const std::uint32_t k = bent[e] >> 1;
+                                if (bent[e] & 1u) {
+                                    acc2[r - r0] -= bf2[k];
+                                    if constexpr (E::rotation) acc_t[r - r0] += btb[k];
+                                } else {
+                                    acc2[r - r0] += bf2[k];
+                                    if constexpr (E::rotation) acc_t[r - r0] += bta[k];
+                                }
+                            }
                     }
                 }
                 // 4. Body forces and the end of the step, vectorised over the block's rows. A late row

@@ -16,7 +16,8 @@ constexpr std::uint32_t viscous_damping = 1u << 2;
 constexpr std::uint32_t body_motion = 1u << 3;
 constexpr std::uint32_t energy_tracking = 1u << 4;
 constexpr std::uint32_t rolling_resistance = 1u << 5;  // needs rotation
-constexpr std::uint32_t count = 6;
+constexpr std::uint32_t bonds = 1u << 6;
+constexpr std::uint32_t count = 7;
 constexpr std::uint32_t all = (1u << count) - 1;
 // Whether a combination can run: one that names an effect without the effect it needs cannot (the
 // stepper is not compiled for it, and the simulator refuses it with the reason).
@@ -30,6 +31,7 @@ template <std::uint32_t Mask> struct Effects {
     static constexpr bool motion = Mask & effect::body_motion;
     static constexpr bool energy = Mask & effect::energy_tracking;
     static constexpr bool rolling = Mask & effect::rolling_resistance;
+    static constexpr bool bonds = Mask & effect::bonds;
 };
 
 }  // namespace sedem

@@ -429,11 +429,11 @@ void validate_scene(const SceneSpec &spec) {
 
 const std::vector<std::string> &effect_names() {
     static const std::vector<std::string> names{"rotation", "normal_dashpot", "viscous_damping", "body_motion",
-                                                "energy_tracking", "rolling_resistance"};
+                                                "energy_tracking", "rolling_resistance", "bonds"};
     static_assert(effect::rotation == 1u << 0 && effect::normal_dashpot == 1u << 1 &&
                       effect::viscous_damping == 1u << 2 && effect::body_motion == 1u << 3 &&
                       effect::energy_tracking == 1u << 4 && effect::rolling_resistance == 1u << 5 &&
-                      effect::count == 6,
+                      effect::bonds == 1u << 6 && effect::count == 7,
                   "effect_names() must list the effects in bit order");
     return names;
 }

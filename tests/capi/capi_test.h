@@ -119,5 +119,6 @@ int capi_run_scene(void);
 int capi_run_guard(void);
 int capi_run_analysis(void);
 int capi_run_calibration(void);
+int capi_run_bonds(void);
 
 #endif

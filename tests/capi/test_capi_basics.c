@@ -393,6 +393,16 @@ static void test_null_handle_every_function(void **state) {
     ASSERT_NULL_HANDLE(sedem_get_field(NULL, SEDEM_FIELD_POSITION, buf, 8, &sz), "sedem_get_field");
     ASSERT_NULL_HANDLE(sedem_get_ids(NULL, ubuf, 2, &sz), "sedem_get_ids");
     ASSERT_NULL_HANDLE(sedem_get_materials(NULL, ibuf, 2, &sz), "sedem_get_materials");
+    {
+        sedem_bond_params bp;
+        sedem_bond_params_init(&bp);
+        bp.tensile_strength = bp.shear_strength = 1.0;
+        ASSERT_NULL_HANDLE(sedem_add_bonds(NULL, 1, &id, &id, &bp), "sedem_add_bonds");
+        ASSERT_NULL_HANDLE(sedem_bond_touching(NULL, 1, &id, -1, &bp, &u64), "sedem_bond_touching");
+        ASSERT_NULL_HANDLE(sedem_get_bond_counts(NULL, &u64, &u64, &u64), "sedem_get_bond_counts");
+        ASSERT_NULL_HANDLE(sedem_get_bonds(NULL, ubuf, buf, buf, buf, 1, &sz), "sedem_get_bonds");
+        ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");
+    }
     ASSERT_NULL_HANDLE(sedem_set_time_step(NULL, 1e-4), "sedem_set_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step(NULL, &d), "sedem_get_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step_limit(NULL, &d), "sedem_get_time_step_limit");

@@ -17,5 +17,6 @@ int main(void) {
     failed += capi_run_analysis();
     failed += capi_run_guard();
     failed += capi_run_calibration();
+    failed += capi_run_bonds();
     return failed == 0 ? 0 : 1;
 }

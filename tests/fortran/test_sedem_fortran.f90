@@ -12,6 +12,7 @@ program test_sedem_fortran
 
   call test_versions_and_layouts()
   call test_free_fall()
+  call test_bonds()
   call test_ids_and_errors()
   call test_scene()
   call test_analysis()
@@ -126,6 +127,54 @@ contains
     call sim%destroy()
     call check(.not. sim%is_created(), 'destroyed')
     call sim%destroy()   ! harmless
+  end subroutine
+
+  !> Two discs flying apart break their bond in tension (peak tension sqrt(K m_red) v above the
+  !> strength); the counts, the bond list and the break record say so.
+  subroutine test_bonds()
+    type(sedem_simulation) :: sim
+    type(sedem_options) :: o
+    type(sedem_bond_params) :: p
+    integer(c_int32_t) :: mat
+    integer(c_int64_t), allocatable :: ids(:), bids(:, :)
+    real(c_double), allocatable :: tension(:), shear(:), created(:), time(:), xy(:, :), force(:)
+    integer(c_int32_t), allocatable :: mode(:)
+    integer(c_int64_t) :: intact, broken, dropped, made
+    real(c_double) :: kn, m_red, peak, dt
+    o = sedem_default_options()
+    o%effects = SEDEM_EFFECT_BONDS
+    o%gravity = [0.0_c_double, 0.0_c_double]
+    call check_status(sim%create(o), SEDEM_OK, 'create with bonds')
+    call check_status(sim%add_material(mat), SEDEM_OK, 'add_material')
+    call check_status(sim%add_discs(reshape([-1.0_c_double, 0.0_c_double, 1.0_c_double, 0.0_c_double], [2, 2]), &
+                      [1.0_c_double, 1.0_c_double], [mat, mat], ids, &
+                      velocities=reshape([-0.1_c_double, 0.0_c_double, 0.1_c_double, 0.0_c_double], [2, 2])), &
+                      SEDEM_OK, 'add 2 discs')
+    call check_status(sim%add_bonds(ids(1:1), ids(1:1), 1.0_c_double, 1.0_c_double), SEDEM_ERR_INVALID_ARGUMENT, &
+                      'bond to itself')
+    kn = 1e10_c_double
+    m_red = 0.5_c_double * 2200.0_c_double * acos(-1.0_c_double)
+    peak = sqrt(kn * m_red) * 0.2_c_double
+    call sedem_bond_params_init(p)
+    p%tensile_strength = 0.5_c_double * peak
+    p%shear_strength = 1e30_c_double
+    call check_status(sim%bond_touching(ids(2:2), -1_c_int32_t, p, made), SEDEM_OK, 'bond_touching')
+    call check(made == 1, 'one bond made')
+    call check_status(sim%get_bonds(bids, tension, shear, created), SEDEM_OK, 'get_bonds')
+    call check(all(shape(bids) == [2, 1]) .and. bids(1, 1) == ids(1) .and. bids(2, 1) == ids(2), 'bond ids')
+    call check_status(sim%advance(0.01_c_double), SEDEM_OK, 'advance')
+    call check_status(sim%bond_counts(intact, broken, dropped), SEDEM_OK, 'bond_counts')
+    call check(intact == 0 .and. broken == 1 .and. dropped == 0, 'the bond broke')
+    call check_status(sim%get_bond_breaks(0_c_size_t, bids, time, xy, force, mode), SEDEM_OK, 'get_bond_breaks')
+    call check(size(time) == 1 .and. mode(1) == SEDEM_BOND_BROKE_IN_TENSION, 'broke in tension')
+    call check_status(sim%time_step(dt), SEDEM_OK, 'time_step')
+    ! Found at the first step past the strength: at most one step's stretch K_n v dt above it.
+    call check(force(1) >= p%tensile_strength .and. force(1) <= p%tensile_strength + kn * 0.2_c_double * dt, &
+               'at its strength')
+    call check(abs(xy(1, 1)) < 1e-9_c_double, 'midway')
+    call check_status(sim%get_bonds(bids, tension, shear, created), SEDEM_OK, 'get_bonds after')
+    call check(size(tension) == 0, 'no bond left')
+    call sim%destroy()
   end subroutine
 
   subroutine test_ids_and_errors()

@@ -132,6 +132,39 @@ def test_rolling_resistance_holds_a_disc_on_a_slope():
             sim.set_body_rolling_friction(b, 0.1)
 
 
+def test_bonds_break_in_tension_and_are_recorded():
+    """Two discs flying apart at v stretch their bond to sqrt(K_n m_red) v (docs/physics.md); a
+    strength of half that breaks in tension, reported by the counts and the break record."""
+    kn, v = 1e9, 0.2
+    m_red = 0.5 * 2200.0 * np.pi
+    strength = 0.5 * np.sqrt(kn * m_red) * v
+    with sedem.Simulation(effects=["bonds"], gravity=(0.0, 0.0)) as sim:
+        mat = sim.add_material(normal_stiffness=kn, shear_stiffness=kn * 2 / 7)
+        ids = sim.add_discs([[-1.0, 0.0], [1.0, 0.0]], 1.0, mat, velocity=[[-0.5 * v, 0.0], [0.5 * v, 0.0]])
+        assert sim.bond_touching(ids[:1], tensile_strength=strength, shear_strength=1e30) == 1
+        bonds = sim.get_bonds()
+        assert bonds["ids"].shape == (1, 2) and bonds["ids"].dtype == np.uint64
+        assert list(bonds["ids"][0]) == list(ids)
+        with pytest.raises(sedem.InvalidArgumentError, match="already bonded"):
+            sim.add_bonds(ids[1:], ids[:1], tensile_strength=1.0, shear_strength=1.0)
+        with pytest.raises(ValueError, match="differ in length"):
+            sim.add_bonds(ids, ids[:1], tensile_strength=1.0, shear_strength=1.0)
+        sim.advance(0.05)
+        assert sim.bond_counts == (0, 1, 0)
+        br = sim.get_bond_breaks()
+        assert br["mode"][0] == capi.BOND_BROKE_IN_TENSION
+        # Found at the first step past the strength: at most one step's stretch K_n v dt above it.
+        assert strength <= br["force"][0] <= strength + kn * v * sim.time_step
+        assert abs(br["xy"][0, 0]) < 1e-9 and br["xy"].shape == (1, 2)
+        assert sim.get_bond_breaks(first=1)["time"].shape == (0,)
+        assert sim.get_bonds()["tension"].shape == (0,)
+    with sedem.Simulation() as sim:
+        sim.add_material()
+        ids = sim.add_discs([[-1.0, 0.0], [1.0, 0.0]], 1.0, 0)
+        with pytest.raises(sedem.EffectOffError, match="SEDEM_EFFECT_BONDS"):
+            sim.add_bonds(ids[:1], ids[1:], tensile_strength=1.0, shear_strength=1.0)
+
+
 def test_a_few_discs_settle_on_the_floor(box):
     xy = [[-20.0 + 8.0 * k, 3.0 + 2.5 * (k % 2)] for k in range(6)]
     box.add_discs(xy, radius=[1.5, 2.0, 1.5, 2.0, 1.5, 2.0], material=0)

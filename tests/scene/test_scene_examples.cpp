@@ -231,7 +231,7 @@ TEST(ExampleScenes, EffectMask) {
     all.effects = effect_names();
     EXPECT_EQ(effect_mask(all), SEDEM_EFFECT_ROTATION | SEDEM_EFFECT_NORMAL_DASHPOT | SEDEM_EFFECT_VISCOUS_DAMPING |
                                     SEDEM_EFFECT_BODY_MOTION | SEDEM_EFFECT_ENERGY_TRACKING |
-                                    SEDEM_EFFECT_ROLLING_RESISTANCE);
+                                    SEDEM_EFFECT_ROLLING_RESISTANCE | SEDEM_EFFECT_BONDS);
     all.effects = {"spin"};
     EXPECT_THROW(effect_mask(all), SceneError);
 }

@@ -11,7 +11,8 @@ add_executable(sedem_unit_tests
   test_hard_cases.cpp
   test_force_pass.cpp
   test_elements.cpp
-  test_rolling.cpp)
+  test_rolling.cpp
+  test_bonds.cpp)
 target_link_libraries(sedem_unit_tests PRIVATE sedem_core GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(sedem_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

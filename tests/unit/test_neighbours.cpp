@@ -425,5 +425,5 @@ TEST(Effects, EachCombinationRunsItsOwnLoop) {
         for (double y : s.particles().y) ASSERT_TRUE(std::isfinite(y)) << "effects " << eff;
         EXPECT_EQ(s.disc_count(), 20u) << "effects " << eff;
     }
-    EXPECT_EQ(valid, 48);
+    EXPECT_EQ(valid, 96);  // rolling resistance needs rotation: 3/4 of 2^7
 }

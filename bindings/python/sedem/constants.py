@@ -2,7 +2,7 @@
 always match include/sedem/sedem.h).
 
 - :class:`Effect` (IntFlag): ROTATION, NORMAL_DASHPOT, VISCOUS_DAMPING, BODY_MOTION,
-  ENERGY_TRACKING, ROLLING_RESISTANCE — the physics a simulator runs, chosen at creation.
+  ENERGY_TRACKING, ROLLING_RESISTANCE, BONDS — the physics a simulator runs, chosen at creation.
 - :class:`Field` (IntEnum): POSITION, VELOCITY, FORCE, RADIUS, MASS, CREATION_TIME, ANGLE,
   ANGULAR_VELOCITY, TORQUE — per-disc quantities for :meth:`sedem.Simulation.get_field`.
 - :class:`Placement` (IntEnum): SHORELINE, WAVE_BASE — package placement rules.

@@ -319,6 +319,52 @@ class Simulation:
         """Number of discs removed so far because they left the domain box."""
         return capi.get_lost_count(self.handle)
 
+    # ---- bonds (Effect.BONDS) -----------------------------------------------------------------
+    def add_bonds(self, ids_a, ids_b, *, tensile_strength, shear_strength, normal_stiffness=0.0,
+                  shear_stiffness=0.0):
+        """Bond the pairs of discs (ids_a[k], ids_b[k]) (array-likes of ids of equal length):
+        breakable elastic bonds with tensile and shear strength (N per m, > 0) and normal and
+        shear stiffness (N/m per m; 0: the pair's contact stiffness). Needs Effect.BONDS
+        (EffectOffError otherwise); a bad pair refuses the whole call."""
+        p = self._bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness)
+        capi.add_bonds(self.handle, id_array("ids_a", ids_a), id_array("ids_b", ids_b), p)
+
+    def bond_touching(self, ids, *, tensile_strength, shear_strength, partner_material=-1,
+                      normal_stiffness=0.0, shear_stiffness=0.0):
+        """Bond every pair in contact now of which at least one disc is in ``ids`` and any other
+        is of material ``partner_material`` (-1: any), skipping pairs already bonded. Returns
+        the number of bonds made. Parameters as :meth:`add_bonds`."""
+        p = self._bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness)
+        return capi.bond_touching(self.handle, id_array("ids", ids), int(partner_material), p)
+
+    @staticmethod
+    def _bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness):
+        return fill_struct(capi.bond_params(), {"tensile_strength": tensile_strength,
+                                                "shear_strength": shear_strength,
+                                                "normal_stiffness": normal_stiffness,
+                                                "shear_stiffness": shear_stiffness}, "bonds")
+
+    @property
+    def bond_counts(self):
+        """(intact, broken, dropped): bonds intact now, broken so far, and dropped with a disc
+        that was removed or lost."""
+        return tuple(int(v) for v in capi.get_bond_counts(self.handle))
+
+    def get_bonds(self):
+        """The intact bonds in ascending (id_a, id_b) order as a dict of arrays: ``ids`` (n, 2)
+        uint64, ``tension`` and ``shear_force`` (n,) of the last force evaluation (N per m),
+        ``created`` (n,) model time the bond was made (s)."""
+        ids, tension, shear, created = capi.get_bonds(self.handle)
+        return {"ids": ids, "tension": tension, "shear_force": shear, "created": created}
+
+    def get_bond_breaks(self, first=0):
+        """The bonds broken so far, from the ``first``-th on, in order of time, as a dict of
+        arrays: ``ids`` (n, 2) uint64, ``time`` (n,) s, ``xy`` (n, 2) midpoint of the two
+        centres (m), ``force`` (n,) the tension or shear force it broke at (N per m), ``mode``
+        (n,) int32 (1 tension, 2 shear: ``sedem.capi.BOND_BROKE_IN_TENSION`` / ``_SHEAR``)."""
+        ids, time, xy, force, mode = capi.get_bond_breaks(self.handle, int(first))
+        return {"ids": ids, "time": time, "xy": xy, "force": force, "mode": mode}
+
     def get_field(self, field):
         """A per-disc field, ascending id order, as a new float64 array: shape (n, 2) for
         position (m), velocity (m/s) and force (N/m); shape (n,) for radius (m), mass (kg/m),
