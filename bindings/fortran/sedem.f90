@@ -479,13 +479,14 @@ module sedem
       type(sedem_bond_params), intent(in) :: params
       integer(c_int) :: status
     end function
-    function sedem_bond_touching(sim, n, ids, partner_material, params, made) &
+    function sedem_bond_touching(sim, n, ids, partner_material, max_gap_m, params, made) &
         bind(C, name="sedem_bond_touching") result(status)
-      import :: c_ptr, c_int, c_int32_t, c_int64_t, c_size_t, sedem_bond_params
+      import :: c_ptr, c_int, c_int32_t, c_int64_t, c_size_t, c_double, sedem_bond_params
       type(c_ptr), value :: sim
       integer(c_size_t), value :: n
       integer(c_int64_t), intent(in) :: ids(*)
       integer(c_int32_t), value :: partner_material
+      real(c_double), value :: max_gap_m
       type(sedem_bond_params), intent(in) :: params
       integer(c_int64_t), intent(out) :: made
       integer(c_int) :: status
@@ -1413,16 +1414,18 @@ contains
     st = sedem_add_bonds(this%handle, int(size(ids_a), c_size_t), ids_a, ids_b, p)
   end function
 
-  !> Bond every touching pair with a disc among ids (partner_material: -1 any); made: bonds made.
-  function sim_bond_touching(this, ids, partner_material, params, made) result(st)
+  !> Bond every pair within max_gap_m (m) of touching with a disc among ids (partner_material: -1
+  !> any), stress-free; made: bonds made.
+  function sim_bond_touching(this, ids, partner_material, max_gap_m, params, made) result(st)
     class(sedem_simulation), intent(inout) :: this
     integer(c_int64_t), intent(in) :: ids(:)
     integer(c_int32_t), intent(in) :: partner_material
+    real(c_double), intent(in) :: max_gap_m
     type(sedem_bond_params), intent(in) :: params
     integer(c_int64_t), intent(out) :: made
     integer(c_int) :: st
     call sim_reset(this)
-    st = sedem_bond_touching(this%handle, int(size(ids), c_size_t), ids, partner_material, params, made)
+    st = sedem_bond_touching(this%handle, int(size(ids), c_size_t), ids, partner_material, max_gap_m, params, made)
   end function
 
   function sim_bond_counts(this, intact, broken, dropped) result(st)

@@ -358,10 +358,10 @@ static sedem_status sedem_py_add_bonds(sedem_sim *sim, const uint64_t *ids_a, si
     return sedem_add_bonds(sim, n_ids_a, ids_a, ids_b, params);
 }
 
-/* bond_touching(sim, ids[n], partner_material, params) -> made */
+/* bond_touching(sim, ids[n], partner_material, max_gap_m, params) -> made */
 static sedem_status sedem_py_bond_touching(sedem_sim *sim, const uint64_t *ids, size_t n_ids, int32_t partner_material,
-                                           const sedem_bond_params *params, uint64_t *made) {
-    return sedem_bond_touching(sim, n_ids, ids, partner_material, params, made);
+                                           double max_gap_m, const sedem_bond_params *params, uint64_t *made) {
+    return sedem_bond_touching(sim, n_ids, ids, partner_material, max_gap_m, params, made);
 }
 
 /* get_bonds(sim) -> ids[n, 2] (uint64), tension[n], shear_force[n], created[n] */

@@ -340,11 +340,12 @@ SEDEM_API sedem_status sedem_get_materials(const sedem_sim *sim, int32_t *out, s
 
 /* ---------------------------------------------------------------------------------------------
  * Bonds (SEDEM_EFFECT_BONDS; docs/physics.md): breakable elastic springs between two discs,
- * paper eq. 1. A bond pulls its discs together with K_bn (r - R) when their centre distance r
- * exceeds R = r_a + r_b (compression stays the contact law's), and resists their relative
+ * paper eq. 1. A bond pulls its discs together with K_bn (r - L) when their centre distance r
+ * exceeds its equilibrium distance L (R = r_a + r_b, or the distance at which sedem_bond_touching
+ * made it if that was more; compression stays the contact law's), and resists their relative
  * tangential displacement u_s since it was made with a shear force K_bs u_s (in parallel with the
  * frictional contact). It breaks, for good, when its tension reaches its tensile strength T (at
- * r_0 = R + T / K_bn) or its shear force reaches its shear strength S; a contact never makes one.
+ * r_0 = L + T / K_bn) or its shear force reaches its shear strength S; a contact never makes one.
  * Bonds transmit no moment. A bond of a disc that is removed or lost goes with it (counted as
  * dropped, not broken). The time-step bound includes the stiffest bond.
  * ------------------------------------------------------------------------------------------- */
@@ -359,18 +360,22 @@ typedef struct sedem_bond_params {
 SEDEM_API void sedem_bond_params_init(sedem_bond_params *params);
 
 /* Bond n pairs of discs (ids_a[k], ids_b[k]): distinct existing discs not already bonded, each
- * pair once. The discs need not touch (a pair farther apart than r_0 breaks at the next step).
+ * pair once, at the equilibrium distance R = r_a + r_b of eq. 1. The discs need not touch (a pair
+ * farther apart than r_0 = R + T / K_bn breaks at the next step).
  * Any bad pair refuses the whole call. SEDEM_ERR_EFFECT_OFF without SEDEM_EFFECT_BONDS;
  * SEDEM_ERR_UNSTABLE_TIME_STEP if the bonds' stiffness would make an explicit time step unstable. */
 SEDEM_API sedem_status sedem_add_bonds(sedem_sim *sim, size_t n, const uint64_t *ids_a,
                                        const uint64_t *ids_b, const sedem_bond_params *params);
 
-/* Bond every pair of discs in contact now (r <= R) of which at least one is among ids[n] and any
- * disc not among them is of material partner_material (-1: any material), skipping pairs already
- * bonded (so a broken bond is not made again by calling this for new discs). The number of bonds
- * made is written to *made when made is not NULL. */
+/* Bond every pair of discs within max_gap_m (>= 0, m) of touching now (r <= R + max_gap_m) of
+ * which at least one is among ids[n] and any disc not among them is of material partner_material
+ * (-1: any material), skipping pairs already bonded (so a broken bond is not made again by calling
+ * this for new discs). Each bond is made stress-free: its equilibrium distance is max(R, r) at
+ * this moment (cement between grains that are settling). max_gap_m may not exceed the neighbour
+ * skin (sedem_options.neighbour_skin; automatic: 0.2 mean diameters). The number of bonds made
+ * is written to *made when made is not NULL. */
 SEDEM_API sedem_status sedem_bond_touching(sedem_sim *sim, size_t n, const uint64_t *ids,
-                                           int32_t partner_material,
+                                           int32_t partner_material, double max_gap_m,
                                            const sedem_bond_params *params, uint64_t *made);
 
 /* Bonds intact now, broken so far, and dropped with their discs so far. */

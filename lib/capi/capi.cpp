@@ -506,13 +506,13 @@ SEDEM_API sedem_status sedem_add_bonds(sedem_sim *sim, size_t n, const uint64_t 
 }
 
 SEDEM_API sedem_status sedem_bond_touching(sedem_sim *sim, size_t n, const uint64_t *ids, int32_t partner_material,
-                                           const sedem_bond_params *params, uint64_t *made) {
+                                           double max_gap_m, const sedem_bond_params *params, uint64_t *made) {
     SEDEM_HANDLE("sedem_bond_touching");
     return guard(sim, [&] {
         const sedem::bond::Params p = bond_params("sedem_bond_touching", params);
         if (n > 0) require("sedem_bond_touching", ids);
         std::uint64_t m = 0;
-        in_context("sedem_bond_touching", [&] { m = sim->sim.bond_touching(n, ids, partner_material, p); });
+        in_context("sedem_bond_touching", [&] { m = sim->sim.bond_touching(n, ids, partner_material, max_gap_m, p); });
         if (made) *made = m;
     });
 }

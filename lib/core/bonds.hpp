@@ -34,6 +34,7 @@ struct BondBreak {
 struct BondStore {
     std::vector<std::uint64_t> id_a, id_b;
     std::vector<bond::Params> params;
+    std::vector<double> rest;     // equilibrium distance L (m; physics/bond.hpp)
     std::vector<double> us;       // shear displacement (m)
     std::vector<double> created;  // model time the bond was made (s)
     // Written by each pass: state (bond::Mode; a bond that broke stays in the arrays, exerting
@@ -66,7 +67,8 @@ struct BondStore {
         for (std::size_t k = 0; k < size(); ++k) {
             if (!keep(k)) continue;
             if (w != k) {
-                id_a[w] = id_a[k]; id_b[w] = id_b[k]; params[w] = params[k]; us[w] = us[k]; created[w] = created[k];
+                id_a[w] = id_a[k]; id_b[w] = id_b[k]; params[w] = params[k]; rest[w] = rest[k]; us[w] = us[k];
+                created[w] = created[k];
                 state[w] = state[k]; tension[w] = tension[k]; shear_force[w] = shear_force[k];
                 row_a[w] = row_a[k]; row_b[w] = row_b[k];
             }
@@ -87,12 +89,13 @@ struct BondStore {
             for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
             v.swap(out);
         };
-        apply(id_a); apply(id_b); apply(params); apply(us); apply(created); apply(state); apply(tension);
+        apply(id_a); apply(id_b); apply(params); apply(rest); apply(us); apply(created); apply(state); apply(tension);
         apply(shear_force); apply(row_a); apply(row_b);
     }
 
-    void push(std::uint64_t a, std::uint64_t b, const bond::Params &p, double time) {
-        id_a.push_back(a); id_b.push_back(b); params.push_back(p); us.push_back(0.0); created.push_back(time);
+    void push(std::uint64_t a, std::uint64_t b, const bond::Params &p, double L, double time) {
+        id_a.push_back(a); id_b.push_back(b); params.push_back(p); rest.push_back(L); us.push_back(0.0);
+        created.push_back(time);
         state.push_back(bond::intact); tension.push_back(0.0); shear_force.push_back(0.0);
         row_a.push_back(0); row_b.push_back(0);
         kn_max = std::max(kn_max, p.kn);
@@ -118,7 +121,7 @@ struct BondStore {
     std::size_t memory_bytes() const {
         std::size_t m = 0;
         auto add = [&m](const auto &v) { m += v.capacity() * sizeof(v[0]); };
-        add(id_a); add(id_b); add(params); add(us); add(created); add(state); add(tension); add(shear_force);
+        add(id_a); add(id_b); add(params); add(rest); add(us); add(created); add(state); add(tension); add(shear_force);
         add(f); add(ta); add(tb); add(row_a); add(row_b); add(row_start); add(row_entry);
         for (const auto &p : pending) add(p);
         return m;
@@ -126,7 +129,7 @@ struct BondStore {
 
 private:
     void resize(std::size_t n) {
-        id_a.resize(n); id_b.resize(n); params.resize(n); us.resize(n); created.resize(n); state.resize(n);
+        id_a.resize(n); id_b.resize(n); params.resize(n); rest.resize(n); us.resize(n); created.resize(n); state.resize(n);
         tension.resize(n); shear_force.resize(n); row_a.resize(n); row_b.resize(n);
     }
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <sstream>
 #include <unordered_set>
@@ -851,6 +852,11 @@ void check_bond_spec(const bond::Params &p) {
 }  // namespace
 
 void Simulation::add_bonds(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec) {
+    add_bonds_at(n, a, b, spec, false);
+}
+
+void Simulation::add_bonds_at(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec,
+                              bool stress_free) {
     if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
     check_bond_spec(spec);
     if (n == 0) return;
@@ -864,6 +870,7 @@ void Simulation::add_bonds(std::size_t n, const std::uint64_t *a, const std::uin
     };
     std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
     std::vector<bond::Params> params(n);
+    std::vector<double> rest(n);
     double kn = bonds_.kn_max, ks = bonds_.ks_max;
     for (std::size_t k = 0; k < n; ++k) {
         const std::uint64_t ra = row_of(k, a[k]), rb = row_of(k, b[k]);
@@ -872,6 +879,8 @@ void Simulation::add_bonds(std::size_t n, const std::uint64_t *a, const std::uin
         if (bonds_.find(keys[k].first, keys[k].second) < bonds_.size())
             fail(SEDEM_ERR_INVALID_ARGUMENT, "bond ", k, ": discs ", keys[k].first, " and ", keys[k].second, " are already bonded");
         params[k] = resolve_bond(ra, rb, spec);
+        const double R = p_.radius[ra] + p_.radius[rb];
+        rest[k] = stress_free ? std::max(R, std::hypot(p_.x[rb] - p_.x[ra], p_.y[rb] - p_.y[ra])) : R;
         kn = std::max(kn, params[k].kn);
         ks = std::max(ks, params[k].ks);
     }
@@ -891,14 +900,14 @@ void Simulation::add_bonds(std::size_t n, const std::uint64_t *a, const std::uin
         bonds_.ks_max = keep_ks;
         check_explicit_step(k, "these bonds would make");
     }
-    for (std::size_t k = 0; k < n; ++k) bonds_.push(keys[k].first, keys[k].second, params[k], time_);
+    for (std::size_t k = 0; k < n; ++k) bonds_.push(keys[k].first, keys[k].second, params[k], rest[k], time_);
     bonds_.sort();
     if (lists_valid_) refresh_bonds();
     forces_valid_ = false;
 }
 
 std::uint64_t Simulation::bond_touching(std::size_t n, const std::uint64_t *ids, std::int32_t partner_material,
-                                        const bond::Params &spec) {
+                                        double max_gap, const bond::Params &spec) {
     if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
     check_bond_spec(spec);
     if (partner_material < -1 || partner_material >= material_count())
@@ -915,24 +924,39 @@ std::uint64_t Simulation::bond_touching(std::size_t n, const std::uint64_t *ids,
             if (it == order.end() || p_.id[*it] != id) fail(SEDEM_ERR_UNKNOWN_ID, "bond_touching: unknown disc id ", id);
         }
     }
-    if (!lists_valid_) rebuild();  // every pair within reach of touching is in the fresh lists
+    auto is_listed = [&](std::uint32_t row) { return std::binary_search(listed.begin(), listed.end(), p_.id[row]); };
+    return bond_touching_where(is_listed, [&](std::uint32_t row) {
+        return partner_material < 0 || p_.material[row] == partner_material || is_listed(row);
+    }, max_gap, spec);
+}
+
+std::uint64_t Simulation::bond_touching_where(const std::function<bool(std::uint32_t)> &first,
+                                              const std::function<bool(std::uint32_t)> &second, double max_gap,
+                                              const bond::Params &spec) {
+    if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
+    check_bond_spec(spec);
+    // Pairs within the gap are all in fresh lists only if it does not exceed the skin.
+    if (!finite(max_gap) || max_gap < 0)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "bond_touching: max_gap (m) must be finite and >= 0, got ", max_gap);
+    if (p_.size() == 0) return 0;
     settle_bonds();
-    auto is_listed = [&listed](std::uint64_t id) { return std::binary_search(listed.begin(), listed.end(), id); };
+    snapshot_history();
+    rebuild();  // fresh lists hold every pair closer than R + skin
+    if (max_gap > skin_)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "bond_touching: max_gap ", max_gap, " m exceeds the neighbour skin ", skin_,
+             " m (sedem_options.neighbour_skin)");
     std::vector<std::uint64_t> a, b;
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
         const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
         const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], R = p_.radius[i] + p_.radius[j];
-        if (dx * dx + dy * dy > R * R) continue;
-        const bool li = is_listed(p_.id[i]), lj = is_listed(p_.id[j]);
-        if (!li && !lj) continue;
-        if (partner_material >= 0 && ((!li && p_.material[i] != partner_material) || (!lj && p_.material[j] != partner_material)))
-            continue;
+        if (dx * dx + dy * dy > (R + max_gap) * (R + max_gap)) continue;
+        if (!((first(i) && second(j)) || (first(j) && second(i)))) continue;
         const std::uint64_t lo = std::min(p_.id[i], p_.id[j]), hi = std::max(p_.id[i], p_.id[j]);
         if (bonds_.find(lo, hi) < bonds_.size()) continue;
         a.push_back(lo);
         b.push_back(hi);
     }
-    add_bonds(a.size(), a.data(), b.data(), spec);
+    add_bonds_at(a.size(), a.data(), b.data(), spec, true);
     return a.size();
 }
 
@@ -1291,7 +1315,7 @@ Diagnostics Simulation::diagnostics() const {
     for (std::size_t k = 0; k < bonds_.size(); ++k) {
         const std::uint32_t i = bonds_.row_a[k], j = bonds_.row_b[k];
         const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-        d.elastic += bond::energy(std::sqrt(dx * dx + dy * dy), p_.radius[i] + p_.radius[j], bonds_.us[k], bonds_.params[k]);
+        d.elastic += bond::energy(std::sqrt(dx * dx + dy * dy), bonds_.rest[k], bonds_.us[k], bonds_.params[k]);
     }
     d.dissipation_tracked = p_.energy;
     if (p_.energy) {

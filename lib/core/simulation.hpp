@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,15 +84,22 @@ public:
     // Rows in ascending id order (cached until rows change).
     const std::vector<std::uint32_t> &id_order() const;
 
-    // Bonds (the bonds effect). A stiffness or strength of 0 in spec takes the default: the
-    // stiffnesses of the pair's contact (the material table), no strength (must be given).
-    // add_bonds bonds n pairs (a[k], b[k]) of existing distinct discs not already bonded; it
-    // refuses the whole call for any bad pair. bond_touching bonds every pair in contact
-    // (overlap >= 0) of which at least one disc is listed and every unlisted disc is of material
-    // partner_material (any with -1), skipping pairs already bonded; returns the bonds made.
+    // Bonds (the bonds effect). A stiffness of 0 in spec takes the pair's contact stiffness (the
+    // material table); the strengths must be given.
+    // add_bonds bonds n pairs (a[k], b[k]) of existing distinct discs not already bonded, at the
+    // equilibrium distance R = r_a + r_b (eq. 1); it refuses the whole call for any bad pair.
+    // bond_touching bonds every pair within max_gap (m) of touching (r <= R + max_gap) of which
+    // at least one disc is listed and every unlisted disc is of material partner_material (any
+    // with -1), skipping pairs already bonded, each stress-free (equilibrium distance max(R, r));
+    // returns the bonds made.
     void add_bonds(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec);
-    std::uint64_t bond_touching(std::size_t n, const std::uint64_t *ids, std::int32_t partner_material,
+    std::uint64_t bond_touching(std::size_t n, const std::uint64_t *ids, std::int32_t partner_material, double max_gap,
                                 const bond::Params &spec);
+    // The general form: every pair within max_gap of touching, not yet bonded, of which one
+    // disc's row passes `first` and the other's `second`.
+    std::uint64_t bond_touching_where(const std::function<bool(std::uint32_t)> &first,
+                                      const std::function<bool(std::uint32_t)> &second, double max_gap,
+                                      const bond::Params &spec);
     // Intact bonds, sorted by (id_a, id_b), with the forces of the last evaluation.
     const BondStore &bonds() const { return bonds_; }
     // Every break so far, in order of time (then ids).
@@ -159,6 +167,8 @@ private:
     void refresh_bonds();
     void settle_bonds();
     bond::Params resolve_bond(std::uint64_t a_row, std::uint64_t b_row, const bond::Params &spec) const;
+    void add_bonds_at(std::size_t n, const std::uint64_t *a, const std::uint64_t *b, const bond::Params &spec,
+                      bool stress_free);
     void snapshot_history();  // key live contacts by disc ids before rows change
     // Whether a disc that moved max_disc_disp (m) since the last build, or a wall segment that
     // moved segment_disp (m; segment_displacement()), may have closed the skin.

@@ -451,7 +451,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             double vt = mul_add(vx[j] - vx[i], tx, (vy[j] - vy[i]) * ty);
             if constexpr (E::rotation) vt -= mul_add(omega[i], rad[i], omega[j] * rad[j]);
             double fn, fs, tension, shear;
-            const bond::Mode m = bond::evaluate(d, rad[i] + rad[j], bs.us[k], vt * dt_incr, bs.params[k], fn, fs, tension, shear);
+            const bond::Mode m = bond::evaluate(d, bs.rest[k], bs.us[k], vt * dt_incr, bs.params[k], fn, fs, tension, shear);
             bs.f[2 * k] = mul_add(fn, nx, fs * tx);
             bs.f[2 * k + 1] = mul_add(fn, ny, fs * ty);
             if constexpr (E::rotation) { bs.ta[k] = rad[i] * fs; bs.tb[k] = rad[j] * fs; }
@@ -460,7 +460,7 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
             if (m != bond::intact) {
                 bs.state[k] = m;
                 const bond::Params &q = bs.params[k];
-                const double stretch = d - rad[i] - rad[j] > 0.0 ? d - rad[i] - rad[j] : 0.0;
+                const double stretch = d - bs.rest[k] > 0.0 ? d - bs.rest[k] : 0.0;
                 const double energy = 0.5 * q.kn * stretch * stretch + 0.5 * q.ks * bs.us[k] * bs.us[k];
                 found.push_back({bs.id_a[k], bs.id_b[k], time, 0.5 * (x[i] + x[j]), 0.5 * (y[i] + y[j]),
                                  m == bond::tension ? tension : shear, energy, static_cast<std::uint8_t>(m)});

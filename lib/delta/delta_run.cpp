@@ -45,6 +45,11 @@ DeltaRun::DeltaRun(const scene::SceneSpec &spec) : spec_(spec), radius_(radius_s
     if (!(sp.time.packet_ka > 0)) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: time.packet_ka must be > 0");
     SimulationOptions o;
     o.effects = scene::effect_mask(sp);
+    if (!(o.effects & effect::bonds)) {
+        for (const auto &m : sp.materials)
+            if (m.cohesive) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: material '", m.name, "' has a bond but the bonds effect is off");
+        if (sp.lithification.enabled) fail(SEDEM_ERR_INVALID_ARGUMENT, "scene: lithification needs the bonds effect");
+    }
     if (sp.fault.enabled || sp.tilt.enabled) o.effects |= effect::body_motion;
     o.threads = sp.threads;
     for (int d = 0; d < 2; ++d) {
@@ -335,6 +340,72 @@ void DeltaRun::advance_motion(double from_ka, double to_ka) {
     sim_->advance((to_ka - from_ka) * spec_.time.model_seconds_per_ka);
 }
 
+namespace {
+bond::Params bond_params(const scene::BondSpec &b) {
+    return {b.normal_stiffness, b.shear_stiffness, b.tensile_strength, b.shear_strength};
+}
+}  // namespace
+
+void DeltaRun::bond_after_settle() {
+    const ParticleStore &p = sim_->particles();
+    const int mat = last_package_ids_.empty() ? -1 : package_material(packages_.back().time_ka);
+    if (mat >= 0 && spec_.materials[static_cast<std::size_t>(mat)].cohesive) {
+        std::vector<std::uint64_t> pkg = last_package_ids_;
+        std::sort(pkg.begin(), pkg.end());
+        sim_->bond_touching_where(
+            [&](std::uint32_t row) { return std::binary_search(pkg.begin(), pkg.end(), p.id[row]); },
+            [&](std::uint32_t row) { return p.material[row] == mat; },
+            spec_.materials[static_cast<std::size_t>(mat)].bond.max_gap_m,
+            bond_params(spec_.materials[static_cast<std::size_t>(mat)].bond));
+    }
+    const scene::LithificationSpec &lith = spec_.lithification;
+    if (!lith.enabled || p.size() == 0) return;
+    std::vector<double> depth;  // burial depth per row: the surface above the disc's centre
+    if (lith.burial_depth_m > 0) {
+        const std::size_t n = p.size();
+        std::vector<double> xz(2 * n);
+        for (std::size_t i = 0; i < n; ++i) { xz[2 * i] = p.x[i]; xz[2 * i + 1] = p.y[i]; }
+        const Segments &sg = sim_->segments();
+        std::vector<double> segs;
+        for (std::size_t k = 0; k < sg.size(); ++k) segs.insert(segs.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
+        analysis::SurfaceInput in;
+        in.n_discs = n;
+        in.disc_xz = xz.data();
+        in.radii = p.radius.data();
+        in.n_segments = sg.size();
+        in.segments = segs.data();
+        in.segment_radii = sg.radius.data();
+        std::vector<double> surface(n);
+        analysis::surface_profile(in, n, p.x.data(), surface.data());
+        depth.resize(n);
+        for (std::size_t i = 0; i < n; ++i) depth[i] = surface[i] - p.y[i];
+    }
+    std::vector<char> fresh(p.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::uint64_t id = p.id[i];
+        if (lithified_.size() <= id) lithified_.resize(id + 1, 0);
+        if (lithified_[id]) continue;
+        const double born = id < records_.size() ? records_[id].deposition_time_ka : NAN;
+        const bool old = lith.age_ka > 0 && std::isfinite(born) && t_ka_ - born >= lith.age_ka - kEps;
+        const bool deep = lith.burial_depth_m > 0 && depth[i] >= lith.burial_depth_m;
+        if (old || deep) fresh[i] = any = 1;
+    }
+    if (!any) return;
+    // Rows before bonding (bond_touching_where may rebuild, which reorders rows): by id.
+    std::vector<std::uint64_t> fresh_ids;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (fresh[i]) {
+            fresh_ids.push_back(p.id[i]);
+            lithified_[p.id[i]] = 1;
+        }
+    std::sort(fresh_ids.begin(), fresh_ids.end());
+    sim_->bond_touching_where(
+        [&](std::uint32_t row) { return std::binary_search(fresh_ids.begin(), fresh_ids.end(), p.id[row]); },
+        [&](std::uint32_t row) { return p.id[row] < lithified_.size() && lithified_[p.id[row]] != 0; },
+        lith.bond.max_gap_m, bond_params(lith.bond));
+}
+
 int DeltaRun::package_material(double t_ka) const {
     // The scene's materials were added in order to a new simulator, so material m has id m.
     const std::string &name = spec_.supply.material_at(t_ka);
@@ -344,6 +415,7 @@ int DeltaRun::package_material(double t_ka) const {
 }
 
 void DeltaRun::place_package(int k) {
+    last_package_ids_.clear();
     const double t = k * spec_.supply.package_interval_ka;
     const double sl = sea_level_at(t);
     const int dir = spec_.supply.direction >= 0 ? 1 : -1;
@@ -369,6 +441,7 @@ void DeltaRun::place_package(int k) {
     const deposition::PackageResult &res = out.result;
     const double shore = out.shoreline_x;
     const std::vector<std::uint64_t> &ids = out.ids;
+    last_package_ids_ = ids;
     for (std::size_t q = 0; q < ids.size(); ++q) {
         if (records_.size() <= ids[q]) records_.resize(ids[q] + 1, DiscRecord{NAN, -1, -1, NAN, NAN});
         records_[ids[q]] = {t, k, static_cast<std::int32_t>(std::floor(t / spec_.time.packet_ka + kEps)),
@@ -395,6 +468,7 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
                 std::none_of(outputs_done_.begin(), outputs_done_.end(), [&](double d) { return std::fabs(d - o) <= kEps; })) {
                 outputs_done_.push_back(o);
                 if (on_output) on_output(o);
+                break_mark_ = sim_->bond_breaks().size();  // the next output lists the breaks after this one
             }
     };
     const double window = spec_.analysis.strain_window_ka;
@@ -414,6 +488,7 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
             settling_ = true;
             set_motion(false, t_ka_);
             if (spec_.time.settle_model_seconds > 0) sim_->advance(spec_.time.settle_model_seconds);
+            if (sim_->effects() & effect::bonds) bond_after_settle();
             if (cumulative_) update_cumulative_strain();
             continue;
         }
@@ -465,6 +540,28 @@ io::SnapshotData DeltaRun::snapshot() const {
     s.body_names = body_names_;
 
     add_profile_and_front(analysis_, s);
+    if (spec_.lithification.enabled)
+        for (std::uint64_t id : s.id) s.lithified.push_back(id < lithified_.size() && lithified_[id] ? 1 : 0);
+    if (sim_->effects() & effect::bonds) {
+        io::SnapshotData::Bonds e;
+        const BondStore &b = sim_->bonds();
+        for (std::size_t k = 0; k < b.size(); ++k) {
+            e.pairs.insert(e.pairs.end(), {b.id_a[k], b.id_b[k]});
+            e.tension.push_back(b.tension[k]);
+            e.shear_force.push_back(b.shear_force[k]);
+        }
+        const auto &br = sim_->bond_breaks();
+        for (std::size_t k = std::min(break_mark_, br.size()); k < br.size(); ++k) {
+            e.break_pairs.insert(e.break_pairs.end(), {br[k].a, br[k].b});
+            e.break_time_s.push_back(br[k].time);
+            e.break_xz.insert(e.break_xz.end(), {br[k].x, br[k].y});
+            e.break_force.push_back(br[k].force);
+            e.break_mode.push_back(br[k].mode);
+        }
+        e.broken_total = br.size();
+        e.dropped_total = sim_->bonds_dropped();
+        s.bonds = std::move(e);
+    }
     if (cumulative_) {
         io::SnapshotData::CumulativeStrain e;
         e.neighbour_radius_m = analysis_.neighbour_radius_m;

@@ -126,6 +126,9 @@ public:
 
 private:
     void place_package(int k);
+    // The bonds effect, at the end of a package's settle pause: a cohesive package bonds to the
+    // discs of its material it touches; lithification bonds the discs that came of age.
+    void bond_after_settle();
     void set_motion(bool moving, double t_ka);
     void advance_motion(double from_ka, double to_ka);
     void capture_strain_reference();
@@ -163,6 +166,9 @@ private:
     double debt_ = 0.0, supplied_ = 0.0, placed_ = 0.0, unplaced_ = 0.0;
     std::vector<PackageLog> packages_;
     std::vector<DiscRecord> records_;
+    std::vector<std::uint64_t> last_package_ids_;
+    std::vector<char> lithified_;  // by disc id (lithification)
+    std::size_t break_mark_ = 0;   // bond breaks written by the outputs so far
     std::vector<double> outputs_done_;
 };
 

@@ -320,7 +320,7 @@ std::vector<T> read_array(const Ctx &c, hid_t loc, const std::string &where, con
     if (rank != (cols == 0 ? 1 : 2) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
         (cols != 0 && dims[1] != cols))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", c.file, "': dataset '", where, "/",
-             name, "' has the wrong shape (expected ", cols == 0 ? "n" : "n x 4", ")");
+             name, "' has the wrong shape (expected ", cols == 0 ? std::string("n") : "n x " + std::to_string(cols), ")");
     std::vector<T> v(cols == 0 ? dims[0] : dims[0] * cols);
     if (!v.empty())
         c.check(H5Dread(ds.get(), H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
@@ -450,6 +450,16 @@ void validate(const std::string &file, const SnapshotData &s, double last_time_k
         check_len("cumulative_strain/rotation", e.rotation.size());
         check_len("cumulative_strain/increments", e.increments.size());
         check_len("cumulative_strain/skipped", e.skipped.size());
+    }
+    if (!s.lithified.empty()) check_len("lithified", s.lithified.size());
+    if (s.bonds) {
+        const auto &b = *s.bonds;
+        const std::size_t nb = b.tension.size(), nk = b.break_time_s.size();
+        if (b.pairs.size() != 2 * nb || b.shear_force.size() != nb)
+            bad("bonds: pairs, tension and shear_force describe different numbers of bonds");
+        if (b.break_pairs.size() != 2 * nk || b.break_xz.size() != 2 * nk || b.break_force.size() != nk ||
+            b.break_mode.size() != nk)
+            bad("bonds: the break arrays describe different numbers of breaks");
     }
     if (s.profile && s.profile->x.size() != s.profile->z.size())
         bad("profile has ", s.profile->x.size(), " x values but ", s.profile->z.size(), " z values");
@@ -601,6 +611,21 @@ void RunWriter::write(const SnapshotData &s) {
             write_array(c, sg.get(), "skipped", e.skipped, "1");
         }
         write_profile_and_front(c, gid, s);
+        if (!s.lithified.empty()) write_array(c, gid, "lithified", s.lithified, "1");
+        if (s.bonds) {
+            const auto &e = *s.bonds;
+            Handle bg = create_group(c, gid, "bonds");
+            write_array(c, bg.get(), "pairs", e.pairs, "1", 2);
+            write_array(c, bg.get(), "tension", e.tension, "N/m");
+            write_array(c, bg.get(), "shear_force", e.shear_force, "N/m");
+            write_array(c, bg.get(), "break_pairs", e.break_pairs, "1", 2);
+            write_array(c, bg.get(), "break_time_s", e.break_time_s, "s");
+            write_array(c, bg.get(), "break_xz", e.break_xz, "m", 2);
+            write_array(c, bg.get(), "break_force", e.break_force, "N/m");
+            write_array(c, bg.get(), "break_mode", e.break_mode, "1");
+            const std::vector<std::uint64_t> totals{e.broken_total, e.dropped_total};
+            write_array(c, bg.get(), "totals", totals, "1");
+        }
         {
             // Interleaved copy of (x, z) for XDMF viewers: ParaView's Xdmf3 readers do not read
             // one array per coordinate.
@@ -835,6 +860,26 @@ SnapshotData read_snapshot(const std::string &h5_path, std::size_t index) {
         e.increments = read_array<std::int32_t>(c, sg.get(), sw, "increments");
         e.skipped = read_array<std::int32_t>(c, sg.get(), sw, "skipped");
         s.cumulative_strain = std::move(e);
+    }
+    if (exists(gid, "lithified")) s.lithified = read_array<std::int32_t>(c, gid, where, "lithified");
+    if (exists(gid, "bonds")) {
+        const std::string bw2 = where + "/bonds";
+        Handle bg = c.own(H5Gopen2(gid, "bonds", H5P_DEFAULT), H5Gclose, "cannot open " + bw2);
+        SnapshotData::Bonds e;
+        e.pairs = read_array<std::uint64_t>(c, bg.get(), bw2, "pairs", 2);
+        e.tension = read_array<double>(c, bg.get(), bw2, "tension");
+        e.shear_force = read_array<double>(c, bg.get(), bw2, "shear_force");
+        e.break_pairs = read_array<std::uint64_t>(c, bg.get(), bw2, "break_pairs", 2);
+        e.break_time_s = read_array<double>(c, bg.get(), bw2, "break_time_s");
+        e.break_xz = read_array<double>(c, bg.get(), bw2, "break_xz", 2);
+        e.break_force = read_array<double>(c, bg.get(), bw2, "break_force");
+        e.break_mode = read_array<std::int32_t>(c, bg.get(), bw2, "break_mode");
+        const auto totals = read_array<std::uint64_t>(c, bg.get(), bw2, "totals");
+        if (totals.size() == 2) {
+            e.broken_total = totals[0];
+            e.dropped_total = totals[1];
+        }
+        s.bonds = std::move(e);
     }
     if (exists(gid, "profile")) {
         const std::string pw = where + "/profile";

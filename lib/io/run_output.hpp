@@ -80,6 +80,16 @@ struct SnapshotData {
         std::int64_t band_discs = 0, bands = 0, localised_discs = 0;
     };
     std::optional<Failure> failure;  // written with the profile and front, when the snapshot has strain
+    struct Bonds {  // the bonds effect: intact bonds now, and the breaks since the previous snapshot
+        std::vector<std::uint64_t> pairs;         // id_a id_b per intact bond, ascending
+        std::vector<double> tension, shear_force;  // N per m, of the last force evaluation
+        std::vector<std::uint64_t> break_pairs;   // id_a id_b per break
+        std::vector<double> break_time_s, break_xz, break_force;  // model time (s); midpoint x z (m); N per m
+        std::vector<std::int32_t> break_mode;     // 1 tension, 2 shear (sedem_bond_break_mode)
+        std::uint64_t broken_total = 0, dropped_total = 0;  // since the run began
+    };
+    std::optional<Bonds> bonds;
+    std::vector<std::int32_t> lithified;  // per disc, 1 once lithified (lithification); empty: absent
 
     std::size_t disc_count() const { return id.size(); }
     std::size_t segment_count() const { return segment_body.size(); }

@@ -51,7 +51,7 @@ class Checker {
     explicit Checker(const SceneSpec &s) : s_(s) {}
 
     std::optional<SceneIssue> run() {
-        if (top() || materials() || bodies() || time() || fault() || tilt() || sea_level() || supply() || analysis())
+        if (top() || materials() || bodies() || time() || fault() || tilt() || sea_level() || supply() || analysis() || lithification())
             return issue_;
         return std::nullopt;
     }
@@ -165,8 +165,32 @@ class Checker {
             if (m.normal_damping_ratio > 0 && !has_effect("normal_dashpot"))
                 return fail_at(p + "normal_damping_ratio", "is ", m.normal_damping_ratio,
                                " but the normal_dashpot effect is not in 'effects'");
+            if (m.cohesive && bond_spec(p + "bond.", m.bond)) return true;
         }
         return false;
+    }
+
+    bool bond_spec(const std::string &p, const BondSpec &b) {
+        if (need_positive(p + "tensile_strength", b.tensile_strength) ||
+            need_positive(p + "shear_strength", b.shear_strength) ||
+            need_non_negative(p + "normal_stiffness", b.normal_stiffness) ||
+            need_non_negative(p + "shear_stiffness", b.shear_stiffness) ||
+            need_non_negative(p + "max_gap_m", b.max_gap_m))
+            return true;
+        if (!has_effect("bonds"))
+            return fail_at(p.substr(0, p.size() - 1), "bonds need the bonds effect, which is not in 'effects'");
+        return false;
+    }
+
+    bool lithification() {
+        const auto &l = s_.lithification;
+        if (!l.enabled) return false;
+        if (need_non_negative("lithification.age_ka", l.age_ka) ||
+            need_non_negative("lithification.burial_depth_m", l.burial_depth_m))
+            return true;
+        if (!(l.age_ka > 0) && !(l.burial_depth_m > 0))
+            return fail_at("lithification", "needs age_ka > 0 or burial_depth_m > 0 (what makes a disc lithify)");
+        return bond_spec("lithification.bond.", l.bond);
     }
 
     bool bodies() {

@@ -10,6 +10,15 @@
 
 namespace sedem::scene {
 
+// A breakable bond's parameters (physics/bond.hpp); stiffness 0: the pair's contact stiffness.
+struct BondSpec {
+    double tensile_strength = 0.0;            // N per metre, > 0
+    double shear_strength = 0.0;              // N per metre, > 0
+    double normal_stiffness = 0.0;            // N/m per metre
+    double shear_stiffness = 0.0;
+    double max_gap_m = 0.0;                   // pairs this close to touching bond, stress-free
+};
+
 struct MaterialSpec {
     std::string name;
     double density = 2200.0;                  // kg/m^3
@@ -19,6 +28,21 @@ struct MaterialSpec {
     double normal_damping_ratio = 0.0;
     double rolling_friction = 0.0;            // mu_r, with the rolling_resistance effect
     double rolling_damping_ratio = 0.3;       // eta_r
+    // A cohesive material (bonds effect): each package of it, at the end of its settle pause,
+    // bonds its discs to every disc of the same material they touch.
+    bool cohesive = false;
+    BondSpec bond;
+};
+
+// Lithification (bonds effect): at the end of every package's settle pause, each disc whose age
+// since deposition reaches age_ka, or whose burial depth below the surface reaches
+// burial_depth_m (0: that criterion unused), becomes lithified and bonds to every lithified disc
+// it touches (a disc lithifies once: a bond broken later is not made again).
+struct LithificationSpec {
+    bool enabled = false;
+    double age_ka = 0.0;
+    double burial_depth_m = 0.0;
+    BondSpec bond;
 };
 
 struct BodySpec {
@@ -134,7 +158,7 @@ struct SceneSpec {
     double viscous_damping = 0.0;             // kg/s per metre
     double neighbour_skin_m = 0.0;            // Verlet skin (m); 0 = automatic (sedem_options)
     // "rotation", "normal_dashpot", "viscous_damping", "body_motion", "energy_tracking",
-    // "rolling_resistance" (stepper
+    // "rolling_resistance", "bonds" (stepper
     // effects) and "strain_tracking" (the run keeps the state of strain_window_ka before every
     // output to write incremental strain; off: no state kept, no strain written) and
     // "cumulative_strain" (every disc's finite strain since it settled, composed from increments
@@ -151,6 +175,7 @@ struct SceneSpec {
     SupplySpec supply;
     TimeSpec time;
     AnalysisSpec analysis;
+    LithificationSpec lithification;
 };
 
 // Package times are multiples of the package interval, so a window's edges are compared with a

@@ -138,7 +138,7 @@ class Parser {
         SceneSpec s;
         const Map top = open(root, {"description", "accuracy", "domain", "gravity", "viscous_damping", "neighbour_skin_m", "effects", "threads",
                                     "seed", "materials", "bodies", "fault", "tilt", "sea_level", "supply", "time",
-                                    "analysis"});
+                                    "analysis", "lithification"});
         if (auto v = top.get("description")) s.description = text_of(*v);
         std::optional<Value> accuracy = top.get("accuracy");
         if (accuracy) {
@@ -177,6 +177,13 @@ class Parser {
             s.time.time_step_safety = accuracy_time_step_safety(static_cast<Accuracy>(k));
         }
         if (auto v = top.get("analysis")) analysis(*v, s.analysis);
+        if (auto v = top.get("lithification")) {
+            const Map m = open(*v, {"age_ka", "burial_depth_m", "bond"});
+            s.lithification.enabled = true;
+            if (auto x = m.get("age_ka")) s.lithification.age_ka = number(*x);
+            if (auto x = m.get("burial_depth_m")) s.lithification.burial_depth_m = number(*x);
+            s.lithification.bond = bond(required(m, "bond"));
+        }
 
         // Defaults that depend on other keys.
         if (s.supply.material.empty() && s.materials.size() == 1) s.supply.material = s.materials[0].name;
@@ -307,7 +314,7 @@ class Parser {
     void materials(const Value &v, SceneSpec &s) {
         for (auto &e : sequence(v, "a sequence of materials")) {
             const Map m = open(e, {"name", "density", "normal_stiffness", "shear_stiffness", "friction",
-                                   "normal_damping_ratio", "rolling_friction", "rolling_damping_ratio"});
+                                   "normal_damping_ratio", "rolling_friction", "rolling_damping_ratio", "bond"});
             MaterialSpec mat;
             mat.name = text_of(required(m, "name"));
             if (auto x = m.get("density")) mat.density = number(*x);
@@ -317,8 +324,23 @@ class Parser {
             if (auto x = m.get("normal_damping_ratio")) mat.normal_damping_ratio = number(*x);
             if (auto x = m.get("rolling_friction")) mat.rolling_friction = number(*x);
             if (auto x = m.get("rolling_damping_ratio")) mat.rolling_damping_ratio = number(*x);
+            if (auto x = m.get("bond")) {
+                mat.cohesive = true;
+                mat.bond = bond(*x);
+            }
             s.materials.push_back(mat);
         }
+    }
+
+    BondSpec bond(const Value &v) {
+        const Map m = open(v, {"tensile_strength", "shear_strength", "normal_stiffness", "shear_stiffness", "max_gap_m"});
+        BondSpec b;
+        b.tensile_strength = number(required(m, "tensile_strength"));
+        b.shear_strength = number(required(m, "shear_strength"));
+        if (auto x = m.get("normal_stiffness")) b.normal_stiffness = number(*x);
+        if (auto x = m.get("shear_stiffness")) b.shear_stiffness = number(*x);
+        if (auto x = m.get("max_gap_m")) b.max_gap_m = number(*x);
+        return b;
     }
 
     void bodies(const Value &v, SceneSpec &s) {
@@ -506,6 +528,13 @@ void emit_name(YAML::Emitter &e, const std::string &s) {
         e << s;
 }
 
+void emit_bond(YAML::Emitter &e, const BondSpec &b) {
+    e << YAML::BeginMap << YAML::Key << "tensile_strength" << YAML::Value << num(b.tensile_strength) << YAML::Key
+      << "shear_strength" << YAML::Value << num(b.shear_strength) << YAML::Key << "normal_stiffness" << YAML::Value
+      << num(b.normal_stiffness) << YAML::Key << "shear_stiffness" << YAML::Value << num(b.shear_stiffness)
+      << YAML::Key << "max_gap_m" << YAML::Value << num(b.max_gap_m) << YAML::EndMap;
+}
+
 }  // namespace
 
 SceneSpec parse_scene_text(const std::string &text, const std::string &name) {
@@ -573,6 +602,10 @@ std::string scene_to_yaml(const SceneSpec &s) {
             e << Key << "rolling_friction" << Value << num(m.rolling_friction);
         if (m.rolling_damping_ratio != MaterialSpec{}.rolling_damping_ratio)
             e << Key << "rolling_damping_ratio" << Value << num(m.rolling_damping_ratio);
+        if (m.cohesive) {
+            e << Key << "bond" << Value;
+            emit_bond(e, m.bond);
+        }
         e << EndMap;
     }
     e << EndSeq;
@@ -684,6 +717,15 @@ std::string scene_to_yaml(const SceneSpec &s) {
     e << Key << "foreset_fractions" << Value << YAML::Flow << BeginSeq << num(a.foreset_fractions[0])
       << num(a.foreset_fractions[1]) << EndSeq;
     e << EndMap;
+    if (s.lithification.enabled) {
+        const auto &l = s.lithification;
+        e << Key << "lithification" << Value << BeginMap;
+        e << Key << "age_ka" << Value << num(l.age_ka);
+        e << Key << "burial_depth_m" << Value << num(l.burial_depth_m);
+        e << Key << "bond" << Value;
+        emit_bond(e, l.bond);
+        e << EndMap;
+    }
     e << EndMap;
     return std::string(e.c_str()) + "\n";
 }

@@ -398,7 +398,7 @@ static void test_null_handle_every_function(void **state) {
         sedem_bond_params_init(&bp);
         bp.tensile_strength = bp.shear_strength = 1.0;
         ASSERT_NULL_HANDLE(sedem_add_bonds(NULL, 1, &id, &id, &bp), "sedem_add_bonds");
-        ASSERT_NULL_HANDLE(sedem_bond_touching(NULL, 1, &id, -1, &bp, &u64), "sedem_bond_touching");
+        ASSERT_NULL_HANDLE(sedem_bond_touching(NULL, 1, &id, -1, 0.0, &bp, &u64), "sedem_bond_touching");
         ASSERT_NULL_HANDLE(sedem_get_bond_counts(NULL, &u64, &u64, &u64), "sedem_get_bond_counts");
         ASSERT_NULL_HANDLE(sedem_get_bonds(NULL, ubuf, buf, buf, buf, 1, &sz), "sedem_get_bonds");
         ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");

@@ -43,16 +43,16 @@ static void test_bonds_need_the_effect_and_good_parameters(void **state) {
     const uint64_t unknown = 99;
     ASSERT_FAIL(sim, sedem_add_bonds(sim, 1, &ids[0], &unknown, &p), SEDEM_ERR_UNKNOWN_ID, "unknown disc id 99");
     ASSERT_FAIL(sim, sedem_add_bonds(sim, 1, &ids[0], &ids[0], &p), SEDEM_ERR_INVALID_ARGUMENT, "itself");
-    ASSERT_FAIL(sim, sedem_bond_touching(sim, 2, ids, 5, &p, NULL), SEDEM_ERR_UNKNOWN_ID, "partner material");
+    ASSERT_FAIL(sim, sedem_bond_touching(sim, 2, ids, 5, 0.0, &p, NULL), SEDEM_ERR_UNKNOWN_ID, "partner material");
     ASSERT_OK(sim, sedem_get_bond_counts(sim, &intact, &broken, &dropped));
     assert_true(intact == 0 && broken == 0 && dropped == 0);
     ASSERT_FAIL(sim, sedem_get_bond_counts(sim, &intact, NULL, &dropped), SEDEM_ERR_NULL_ARGUMENT, "sedem_get_bond_counts");
 
     /* The two discs touch (r = R): bond_touching bonds them once. */
     uint64_t made = 7;
-    ASSERT_OK(sim, sedem_bond_touching(sim, 1, &ids[1], -1, &p, &made));
+    ASSERT_OK(sim, sedem_bond_touching(sim, 1, &ids[1], -1, 0.0, &p, &made));
     assert_int_equal(made, 1);
-    ASSERT_OK(sim, sedem_bond_touching(sim, 2, ids, -1, &p, &made));
+    ASSERT_OK(sim, sedem_bond_touching(sim, 2, ids, -1, 0.0, &p, &made));
     assert_int_equal(made, 0);
     ASSERT_FAIL(sim, sedem_add_bonds(sim, 1, &ids[1], &ids[0], &p), SEDEM_ERR_INVALID_ARGUMENT, "already bonded");
     ASSERT_OK(sim, sedem_get_bond_counts(sim, &intact, &broken, &dropped));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -241,6 +242,80 @@ TEST(DeltaRun, MaterialWindowsGiveEachPackageItsMaterial) {
     for (const double t : {75.0, 80.0, 85.0, 90.0, 155.0, 160.0, 165.0, 170.0})
         EXPECT_EQ(ex.supply.material_at(t), (t == 80.0 || t == 85.0 || t == 160.0 || t == 165.0) ? "mud" : "sediment")
             << t << " ka";
+}
+
+// A cohesive material: at the end of each of its packages' settle pause the package bonds to the
+// discs of its material it touches (and to nothing else); the snapshots carry the bonds and the
+// breaks since the previous output.
+TEST(DeltaRun, CohesivePackagesBondToTheirOwnMaterial) {
+    scene::SceneSpec s = small_fault_scene();
+    s.effects.push_back("bonds");
+    scene::MaterialSpec mud = s.materials[0];
+    mud.name = "mud";
+    mud.cohesive = true;
+    mud.bond.tensile_strength = 1e9;  // 30 x a disc's weight
+    mud.bond.shear_strength = 1e9;
+    mud.bond.max_gap_m = 2.0;  // the package is still settling: pairs up to 2 m apart bond
+    s.materials.push_back(mud);
+    s.supply.area_per_ka = 4000.0;
+    s.supply.material_windows = {{"mud", 20.0, 20.0, 0.0}};  // packages at 20 and 30 ka
+    DeltaRun run(s);
+    std::vector<io::SnapshotData> snaps;
+    run.run_until(60.0, [&](double) { snaps.push_back(run.snapshot()); });
+    ASSERT_EQ(snaps.size(), 2u);
+    const io::SnapshotData &snap = snaps.back();
+    ASSERT_TRUE(snap.bonds.has_value());
+    const auto &b = *snap.bonds;
+    ASSERT_GT(b.tension.size(), 10u) << "the mud packages should bond; broken " << b.broken_total << " dropped " << b.dropped_total;
+    std::map<std::uint64_t, std::int32_t> mat;
+    for (std::size_t k = 0; k < snap.id.size(); ++k) mat[snap.id[k]] = snap.material[k];
+    for (std::size_t k = 0; k < b.tension.size(); ++k) {
+        EXPECT_EQ(mat.at(b.pairs[2 * k]), 1);
+        EXPECT_EQ(mat.at(b.pairs[2 * k + 1]), 1);
+    }
+    // Every bond (and every break) is of the run's own simulator; the breaks are split between
+    // the outputs without overlap.
+    std::uint64_t intact = run.simulation().bonds().size();
+    EXPECT_EQ(intact, b.tension.size());
+    EXPECT_EQ(b.broken_total, snaps[0].bonds->break_time_s.size() + b.break_time_s.size());
+    EXPECT_EQ(b.broken_total, run.simulation().bond_breaks().size());
+    // Without the effect, a cohesive material is refused with the reason.
+    scene::SceneSpec off = s;
+    off.effects.pop_back();
+    EXPECT_THROW(DeltaRun{off}, Error);
+}
+
+// Lithification: a disc bonds to its lithified neighbours once it is age_ka old; the youngest
+// discs stay loose, and a disc once lithified is never bonded again by it.
+TEST(DeltaRun, LithificationBondsDiscsThatComeOfAge) {
+    scene::SceneSpec s = small_fault_scene();
+    s.effects.push_back("bonds");
+    s.lithification.enabled = true;
+    s.supply.area_per_ka = 4000.0;
+    s.lithification.age_ka = 25.0;
+    s.lithification.bond.tensile_strength = 1e8;
+    s.lithification.bond.shear_strength = 1e8;
+    s.lithification.bond.max_gap_m = 2.0;
+    DeltaRun run(s);
+    io::SnapshotData snap;
+    run.run_until(60.0, [&](double) { snap = run.snapshot(); });
+    ASSERT_EQ(snap.lithified.size(), snap.id.size());
+    std::map<std::uint64_t, bool> lith;
+    std::size_t n_lith = 0;
+    for (std::size_t k = 0; k < snap.id.size(); ++k) {
+        // The last package that can lithify is the one at 50 ka, checking discs of <= 25 ka.
+        const bool old = snap.deposition_time_ka[k] <= 50.0 - 25.0 + 1e-9;
+        EXPECT_EQ(snap.lithified[k] != 0, old) << "disc deposited at " << snap.deposition_time_ka[k] << " ka";
+        lith[snap.id[k]] = snap.lithified[k] != 0;
+        n_lith += snap.lithified[k] != 0;
+    }
+    ASSERT_GT(n_lith, 5u);
+    ASSERT_TRUE(snap.bonds.has_value());
+    EXPECT_GT(snap.bonds->tension.size(), n_lith / 2);
+    for (std::size_t k = 0; k < snap.bonds->tension.size(); ++k) {
+        EXPECT_TRUE(lith.at(snap.bonds->pairs[2 * k]));
+        EXPECT_TRUE(lith.at(snap.bonds->pairs[2 * k + 1]));
+    }
 }
 
 // The scene's time-step factor sets dt from the smallest disc the supply can deliver and the

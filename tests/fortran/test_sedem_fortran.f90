@@ -158,7 +158,7 @@ contains
     call sedem_bond_params_init(p)
     p%tensile_strength = 0.5_c_double * peak
     p%shear_strength = 1e30_c_double
-    call check_status(sim%bond_touching(ids(2:2), -1_c_int32_t, p, made), SEDEM_OK, 'bond_touching')
+    call check_status(sim%bond_touching(ids(2:2), -1_c_int32_t, 0.0_c_double, p, made), SEDEM_OK, 'bond_touching')
     call check(made == 1, 'one bond made')
     call check_status(sim%get_bonds(bids, tension, shear, created), SEDEM_OK, 'get_bonds')
     call check(all(shape(bids) == [2, 1]) .and. bids(1, 1) == ids(1) .and. bids(2, 1) == ids(2), 'bond ids')

@@ -39,7 +39,21 @@ std::string first_difference(const SceneSpec &a, const SceneSpec &b) {
         d.eq(p + "normal_damping_ratio", x.normal_damping_ratio, y.normal_damping_ratio);
         d.eq(p + "rolling_friction", x.rolling_friction, y.rolling_friction);
         d.eq(p + "rolling_damping_ratio", x.rolling_damping_ratio, y.rolling_damping_ratio);
+        d.eq(p + "cohesive", x.cohesive, y.cohesive);
+        d.eq(p + "bond.tensile_strength", x.bond.tensile_strength, y.bond.tensile_strength);
+        d.eq(p + "bond.shear_strength", x.bond.shear_strength, y.bond.shear_strength);
+        d.eq(p + "bond.normal_stiffness", x.bond.normal_stiffness, y.bond.normal_stiffness);
+        d.eq(p + "bond.shear_stiffness", x.bond.shear_stiffness, y.bond.shear_stiffness);
+        d.eq(p + "bond.max_gap_m", x.bond.max_gap_m, y.bond.max_gap_m);
     }
+    d.eq("lithification.enabled", a.lithification.enabled, b.lithification.enabled);
+    d.eq("lithification.age_ka", a.lithification.age_ka, b.lithification.age_ka);
+    d.eq("lithification.burial_depth_m", a.lithification.burial_depth_m, b.lithification.burial_depth_m);
+    d.eq("lithification.bond.tensile_strength", a.lithification.bond.tensile_strength, b.lithification.bond.tensile_strength);
+    d.eq("lithification.bond.shear_strength", a.lithification.bond.shear_strength, b.lithification.bond.shear_strength);
+    d.eq("lithification.bond.normal_stiffness", a.lithification.bond.normal_stiffness, b.lithification.bond.normal_stiffness);
+    d.eq("lithification.bond.shear_stiffness", a.lithification.bond.shear_stiffness, b.lithification.bond.shear_stiffness);
+    d.eq("lithification.bond.max_gap_m", a.lithification.bond.max_gap_m, b.lithification.bond.max_gap_m);
     d.eq("bodies.size", a.bodies.size(), b.bodies.size());
     for (std::size_t i = 0; d.first.empty() && i < a.bodies.size(); ++i) {
         const auto &x = a.bodies[i], &y = b.bodies[i];

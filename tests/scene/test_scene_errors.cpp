@@ -89,14 +89,14 @@ const Case cases[] = {
     // unknown keys (closest valid key suggested)
     {"unknown_top_key", "sea_level:", "sea_levle:", "sea_levle", "sea_levle", "sea_levle",
      "unknown key; did you mean 'sea_level'? (keys: description, accuracy, domain, gravity, viscous_damping, neighbour_skin_m, effects, "
-     "threads, seed, materials, bodies, fault, tilt, sea_level, supply, time, analysis)"},
+     "threads, seed, materials, bodies, fault, tilt, sea_level, supply, time, analysis, lithification)"},
     {"unknown_nested_key", "  dip_deg: 60", "  dip: 60", "  dip:", "dip", "fault.dip",
      "unknown key; did you mean 'dip_deg'? (keys of fault: hanging_wall, trace, dip_deg, dip_direction, "
      "slip_rate)"},
     {"unknown_key_in_list", "    friction: 0.3", "    frictoin: 0.3", "frictoin", "frictoin",
      "materials[0].frictoin",
      "unknown key; did you mean 'friction'? (keys of materials[0]: name, density, normal_stiffness, "
-     "shear_stiffness, friction, normal_damping_ratio, rolling_friction, rolling_damping_ratio)"},
+     "shear_stiffness, friction, normal_damping_ratio, rolling_friction, rolling_damping_ratio, bond)"},
     {"unknown_key_no_suggestion", "  duration_ka: 500", "  duration_ka: 500\n  colour: red", "colour", "colour",
      "time.colour",
      "unknown key (keys of time: duration_ka, model_seconds_per_ka, settle_model_seconds, time_step_safety, "
@@ -270,7 +270,14 @@ const Case cases[] = {
     {"unknown_effect", "effects: [viscous_damping, body_motion]", "effects: [viscous_damping, body_motion, rotaton]",
      "effects", "rotaton", "effects[2]",
      "unknown effect 'rotaton'; did you mean 'rotation'? (effects: rotation, normal_dashpot, viscous_damping, "
-     "body_motion, energy_tracking, rolling_resistance, strain_tracking, cumulative_strain)"},
+     "body_motion, energy_tracking, rolling_resistance, bonds, strain_tracking, cumulative_strain)"},
+    {"bond_without_effect", "    friction: 0.3", "    friction: 0.3\n    bond: {tensile_strength: 1e6, shear_strength: 1e6}",
+     "bond:", "{tensile", "materials[0].bond", "bonds need the bonds effect, which is not in 'effects'"},
+    {"bond_strength_not_positive", "    friction: 0.3", "    friction: 0.3\n    bond: {tensile_strength: -1, shear_strength: 1e6}",
+     "bond:", "-1", "materials[0].bond.tensile_strength", "must be > 0 (got -1)"},
+    {"lithification_without_threshold", "  output_ka: [100, 200]\n",
+     "  output_ka: [100, 200]\nlithification:\n  bond: {tensile_strength: 1e6, shear_strength: 1e6}\n",
+     "  bond: {tensile", "bond", "lithification", "needs age_ka > 0 or burial_depth_m > 0 (what makes a disc lithify)"},
     {"duplicate_effect", "effects: [viscous_damping, body_motion]",
      "effects: [viscous_damping, body_motion, viscous_damping]", "effects", "viscous_damping]", "effects[2]",
      "effect 'viscous_damping' is listed twice"},

@@ -205,7 +205,7 @@ struct DroppedBlock {
         std::vector<std::uint64_t> ids(r.size());
         sim.add_discs(r.size(), xy.data(), r.data(), mat.data(), nullptr, ids.data());
         const bond::Params p = strength(5e4, 5e4);
-        made = sim.bond_touching(ids.size(), ids.data(), -1, p);
+        made = sim.bond_touching(ids.size(), ids.data(), -1, 0.0, p);
     }
     std::uint64_t made = 0;
 };
@@ -219,7 +219,7 @@ TEST(Bonds, BondTouchingBondsLatticeNeighbours) {
     // Made once: a second call finds every pair bonded.
     std::vector<std::uint64_t> all(b.sim.particles().id.begin(), b.sim.particles().id.end());
     const bond::Params p = strength(5e4, 5e4);
-    EXPECT_EQ(b.sim.bond_touching(all.size(), all.data(), -1, p), 0u);
+    EXPECT_EQ(b.sim.bond_touching(all.size(), all.data(), -1, 0.0, p), 0u);
     EXPECT_THROW(b.sim.add_bonds(1, &all[0], &all[1], p), Error);  // already bonded
 }
 

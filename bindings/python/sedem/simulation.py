@@ -329,13 +329,15 @@ class Simulation:
         p = self._bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness)
         capi.add_bonds(self.handle, id_array("ids_a", ids_a), id_array("ids_b", ids_b), p)
 
-    def bond_touching(self, ids, *, tensile_strength, shear_strength, partner_material=-1,
+    def bond_touching(self, ids, *, tensile_strength, shear_strength, partner_material=-1, max_gap_m=0.0,
                       normal_stiffness=0.0, shear_stiffness=0.0):
-        """Bond every pair in contact now of which at least one disc is in ``ids`` and any other
-        is of material ``partner_material`` (-1: any), skipping pairs already bonded. Returns
-        the number of bonds made. Parameters as :meth:`add_bonds`."""
+        """Bond every pair within ``max_gap_m`` (m, at most the neighbour skin) of touching now
+        of which at least one disc is in ``ids`` and any other is of material
+        ``partner_material`` (-1: any), skipping pairs already bonded; each bond is made
+        stress-free (equilibrium distance max(r_a + r_b, r)). Returns the number of bonds made.
+        Other parameters as :meth:`add_bonds`."""
         p = self._bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness)
-        return capi.bond_touching(self.handle, id_array("ids", ids), int(partner_material), p)
+        return capi.bond_touching(self.handle, id_array("ids", ids), int(partner_material), float(max_gap_m), p)
 
     @staticmethod
     def _bond_params(tensile_strength, shear_strength, normal_stiffness, shear_stiffness):
