@@ -27,6 +27,12 @@ below sea level at deposition), shoreline_distance (m from the shoreline at depo
 cumulative_max_shear, cumulative_dilation (the scene's cumulative_strain effect). Discs without a
 value are pale grey.
 
+Bonds (the scene's bonds effect): the bonds that broke since the previous snapshot are marked on
+each panel as small black crosses at the midpoint of their two discs (the fractures of the
+interval; --no-fractures leaves them out), and the panel label counts them. Lithification: discs
+that have lithified are drawn in their colour blended halfway to grey, and the panel label gives
+the lithified fraction of the discs.
+
 As a library: plot_delta(run_path, out_path, times=..., brinks=...) where `brinks` replaces the
 file's brinks: "file" (default), None (no markers), a mapping {time_ka: [x, ...]} or a callable
 taking the snapshot dict and returning [x, ...]; an entry may also be (x, z) to place the
@@ -66,6 +72,8 @@ STRAIN_CMAP = "magma_r"
 # and slump bands over the 1.5 ka window reach 0.05 and more, the settled pack stays below 0.005.
 STRAIN_MAX = 0.05
 NO_STRAIN_COLOUR = "#e4e4e4"
+FRACTURE_COLOUR = "#111111"
+LITHIFIED_GREY = np.array([0.45, 0.45, 0.45])
 
 BrinkSpec = Union[
     None,
@@ -132,6 +140,13 @@ def _load_snapshot(f, name: str) -> dict:
             s[k] = g[k][()]
     if "cumulative_strain" in g:
         s["cumulative_strain"] = {k: v[()] for k, v in g["cumulative_strain"].items()}
+    if "lithified" in g:
+        s["lithified"] = np.asarray(g["lithified"][()], dtype=bool)
+    if "bonds" in g:
+        bg = g["bonds"]
+        s["bonds"] = {"count": int(bg["tension"].shape[0]),
+                      "break_xz": np.asarray(bg["break_xz"][()], dtype=float).reshape(-1, 2),
+                      "break_mode": bg["break_mode"][()]}
     if "strain" in g:
         st = g["strain"]
         s["strain"] = {k: st[k][()] for k in st.keys()}
@@ -268,7 +283,8 @@ def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = Non
                zlim: Sequence[float] | None = None, scale_m: float | None = None,
                width_in: float = 10.0, dpi: int = 150, title: str | None = None,
                strain: bool = True,
-               strain_max: float | None = None, colour_by: str = "packet") -> list[float]:
+               strain_max: float | None = None, colour_by: str = "packet",
+               fractures: bool = True) -> list[float]:
     """Draw the figure to out_path; returns the times (ka) of the panels drawn."""
     _, chosen = read_run(run_path, times)
     field_norm = None
@@ -341,12 +357,23 @@ def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = Non
                  zorder=6, bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
     for k, (ax, s) in enumerate(zip(axes, chosen)):
         if len(s["x"]):
+            faces = (packet_colours(packet_of(s, packet_ka), palette) if field_norm is None
+                     else _field_colours(np.asarray(field_of(s), dtype=float), field_norm))
+            if "lithified" in s:
+                faces = [tuple(0.5 * np.asarray(matplotlib.colors.to_rgb(c)) + 0.5 * LITHIFIED_GREY) if lith else c
+                         for c, lith in zip(faces, s["lithified"])]
             discs = PatchCollection(
                 [Circle((a, b), r) for a, b, r in zip(s["x"], s["z"], s["radius"])],
-                facecolors=(packet_colours(packet_of(s, packet_ka), palette) if field_norm is None
-                            else _field_colours(np.asarray(field_of(s), dtype=float), field_norm)),
-                edgecolors="none", linewidths=0.0)
+                facecolors=faces, edgecolors="none", linewidths=0.0)
             ax.add_collection(discs)
+        notes = []
+        if "lithified" in s and len(s["x"]):
+            notes.append(f"{100.0 * np.mean(s['lithified']):.0f}% lithified")
+        if "bonds" in s:
+            br = s["bonds"]["break_xz"]
+            notes.append(f"{s['bonds']['count']} bonds, {len(br)} broken since the last panel")
+            if fractures and len(br):
+                ax.scatter(br[:, 0], br[:, 1], marker="x", s=6, linewidths=0.6, color=FRACTURE_COLOUR, zorder=5)
         ax.axhline(s["sea_level_m"], color=SEA_COLOUR, linewidth=1.2, zorder=3)
         if len(s["segments"]):
             seg = s["segments"]
@@ -362,7 +389,8 @@ def plot_delta(run_path: str, out_path: str, times: Sequence[float] | None = Non
         ax.set_yticks([])
         for side in ax.spines.values():
             side.set_linewidth(0.6)
-        ax.text(0.005, 0.96, f"({chr(ord('a') + k) if k < 26 else k + 1}) {s['time_ka']:g} ka",
+        ax.text(0.005, 0.96, f"({chr(ord('a') + k) if k < 26 else k + 1}) {s['time_ka']:g} ka"
+                + "".join(f"; {t}" for t in notes),
                 transform=ax.transAxes, ha="left", va="top", fontsize=9, zorder=6,
                 bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
         if k == n - 1:
@@ -417,6 +445,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--title")
     p.add_argument("--no-brinks", action="store_true", help="no brink markers")
     p.add_argument("--no-strain", action="store_true", help="no strain panels")
+    p.add_argument("--no-fractures", action="store_true", help="no marks at the bonds broken since the last panel")
     p.add_argument("--strain-max", type=float, default=STRAIN_MAX,
                    help=f"top of the fixed strain colour scale (default {STRAIN_MAX:g})")
     p.add_argument("--colour-by", choices=("packet",) + tuple(COLOUR_FIELDS), default="packet",
@@ -428,7 +457,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                            xlim=a.xlim, zlim=a.zlim, scale_m=a.scale_m, width_in=a.width,
                            dpi=a.dpi, title=a.title, brinks=None if a.no_brinks else "file",
                            strain=not a.no_strain, strain_max=a.strain_max,
-                           colour_by=a.colour_by)
+                           colour_by=a.colour_by, fractures=not a.no_fractures)
     except (RunFileError, ValueError, KeyError) as e:
         print(f"plot_delta.py: error: {e}", file=sys.stderr)
         return 1

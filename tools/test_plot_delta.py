@@ -260,3 +260,58 @@ def test_strain_colour_scale_is_fixed(tmp_path, monkeypatch):
             assert np.allclose(fc[2], cmap(0.5))
     with pytest.raises(ValueError, match="strain_max must be > 0"):
         plot_delta.plot_delta(run, str(tmp_path / "x.png"), strain_max=0.0)
+
+
+def test_fractures_and_lithified_discs(tmp_path, monkeypatch):
+    """Bond breaks since the last snapshot are marked as crosses and counted, lithified discs are
+    drawn greyed and their fraction given (docs/output-format.md, bonds and lithified)."""
+    run = write_run(str(tmp_path / "run.h5"), times=(100.0, 200.0), discs=10)
+    with h5py.File(run, "a") as f:
+        for k, name in enumerate(sorted(f["snapshots"])):
+            g = f["snapshots"][name]
+            n = len(g["x"])
+            lith = np.zeros(n, np.int32)
+            lith[: n // 2] = 1
+            g.create_dataset("lithified", data=lith)
+            b = g.create_group("bonds")
+            b.create_dataset("pairs", data=np.array([[0, 1], [1, 2]], np.uint64))
+            b.create_dataset("tension", data=np.zeros(2))
+            b.create_dataset("shear_force", data=np.zeros(2))
+            nb = 3 * k  # none before the first panel, three before the second
+            b.create_dataset("break_pairs", data=np.zeros((nb, 2), np.uint64))
+            b.create_dataset("break_time_s", data=np.zeros(nb))
+            b.create_dataset("break_xz", data=np.array([[50.0 * (j + 1), -40.0] for j in range(nb)]).reshape(nb, 2))
+            b.create_dataset("break_force", data=np.ones(nb))
+            b.create_dataset("break_mode", data=np.ones(nb, np.int32))
+            b.create_dataset("totals", data=np.array([nb, 0], np.uint64))
+    crosses, labels, faces = [], [], []
+    real_scatter, real_text = plot_delta.plt.Axes.scatter, plot_delta.plt.Axes.text
+    real_init = plot_delta.PatchCollection.__init__
+
+    def spy_scatter(ax, xs, zs, *a, **k):
+        crosses.append(list(zip(xs, zs)))
+        return real_scatter(ax, xs, zs, *a, **k)
+
+    def spy_text(ax, x, y, s, *a, **k):
+        labels.append(s)
+        return real_text(ax, x, y, s, *a, **k)
+
+    def spy_init(self, patches, *a, facecolors=None, **k):
+        faces.append(list(facecolors))
+        return real_init(self, patches, *a, facecolors=facecolors, **k)
+
+    monkeypatch.setattr(plot_delta.plt.Axes, "scatter", spy_scatter)
+    monkeypatch.setattr(plot_delta.plt.Axes, "text", spy_text)
+    monkeypatch.setattr(plot_delta.PatchCollection, "__init__", spy_init)
+    out = tmp_path / "fig.png"
+    plot_delta.plot_delta(run, str(out), palette=("#ff0000",))
+    assert is_png(out)
+    assert crosses == [[(50.0, -40.0), (100.0, -40.0), (150.0, -40.0)]]
+    assert "(a) 100 ka; 50% lithified; 2 bonds, 0 broken since the last panel" in labels
+    assert "(b) 200 ka; 50% lithified; 2 bonds, 3 broken since the last panel" in labels
+    # Lithified discs: red blended halfway to grey; the others red.
+    first = faces[0]
+    assert np.allclose(first[0], (0.725, 0.225, 0.225)) and first[-1] == "#ff0000"
+    crosses.clear()
+    plot_delta.plot_delta(run, str(out), fractures=False)
+    assert crosses == []

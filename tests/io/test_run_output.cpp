@@ -265,6 +265,67 @@ TEST_F(RunOutput, AnalysisBlocksRoundTrip) {
     EXPECT_EQ(xdmf.find("/snapshots/000001/strain"), std::string::npos);
 }
 
+// The bonds block (intact bonds, the breaks since the last snapshot, the totals) and the
+// lithified flags read back bit for bit; an empty break list stays empty.
+TEST_F(RunOutput, BondsAndLithificationRoundTrip) {
+    const auto file = path("run.h5");
+    auto s0 = snapshot(4, 100.0), s1 = snapshot(4, 200.0);
+    SnapshotData::Bonds b;
+    b.pairs = {0, 1, 1, 2, 2, 3};
+    b.tension = {0.0, 1.5e6, 3.25};
+    b.shear_force = {-2.0, 0.0, 1e-300};
+    b.break_pairs = {0, 3};
+    b.break_time_s = {1234.5};
+    b.break_xz = {10.0, -20.0};
+    b.break_force = {5e7};
+    b.break_mode = {2};
+    b.broken_total = 7;
+    b.dropped_total = 5000000000ULL;
+    s0.bonds = b;
+    s0.lithified = {1, 0, 1, 1};
+    b.break_pairs.clear(); b.break_time_s.clear(); b.break_xz.clear(); b.break_force.clear(); b.break_mode.clear();
+    s1.bonds = b;
+    {
+        RunWriter w(file, metadata());
+        w.write(s0);
+        w.write(s1);
+    }
+    const SnapshotData r0 = sedem::io::read_snapshot(file, 0), r1 = sedem::io::read_snapshot(file, 1);
+    ASSERT_TRUE(r0.bonds && r1.bonds);
+    EXPECT_EQ(r0.bonds->pairs, s0.bonds->pairs);
+    expect_same_bits(r0.bonds->tension, s0.bonds->tension, "tension");
+    expect_same_bits(r0.bonds->shear_force, s0.bonds->shear_force, "shear_force");
+    EXPECT_EQ(r0.bonds->break_pairs, s0.bonds->break_pairs);
+    expect_same_bits(r0.bonds->break_time_s, s0.bonds->break_time_s, "break_time_s");
+    expect_same_bits(r0.bonds->break_xz, s0.bonds->break_xz, "break_xz");
+    expect_same_bits(r0.bonds->break_force, s0.bonds->break_force, "break_force");
+    EXPECT_EQ(r0.bonds->break_mode, s0.bonds->break_mode);
+    EXPECT_EQ(r0.bonds->broken_total, 7u);
+    EXPECT_EQ(r0.bonds->dropped_total, 5000000000ULL);
+    EXPECT_EQ(r0.lithified, s0.lithified);
+    EXPECT_TRUE(r1.bonds->break_time_s.empty());
+    EXPECT_TRUE(r1.lithified.empty());
+    EXPECT_EQ(sedem::io::read_string_attribute(file, "/snapshots/000000/bonds/break_time_s", "units"), "s");
+    EXPECT_EQ(sedem::io::read_string_attribute(file, "/snapshots/000000/bonds/tension", "units"), "N/m");
+    // A snapshot without the block has none.
+    {
+        RunWriter w(path("plain.h5"), metadata());
+        w.write(snapshot(2, 100.0));
+    }
+    EXPECT_FALSE(sedem::io::read_snapshot(path("plain.h5"), 0).bonds);
+    // Inconsistent blocks are refused before anything is written.
+    RunWriter w(path("bad.h5"), metadata());
+    auto bad = s0;
+    bad.bonds->shear_force.pop_back();
+    expect_error([&] { w.write(bad); }, {path("bad.h5"), "bonds: pairs, tension and shear_force"});
+    bad = s0;
+    bad.bonds->break_mode.push_back(1);
+    expect_error([&] { w.write(bad); }, {path("bad.h5"), "break arrays"});
+    bad = s0;
+    bad.lithified.pop_back();
+    expect_error([&] { w.write(bad); }, {path("bad.h5"), "lithified has 3 values but id has 4"});
+}
+
 TEST_F(RunOutput, InconsistentAnalysisBlocksAreRejected) {
     const auto file = path("run.h5");
     RunWriter w(file, metadata());
