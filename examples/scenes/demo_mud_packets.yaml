@@ -1,19 +1,24 @@
-# The demo with mixed materials: every 80 ka, for 10 ka, the supply delivers a weak prodelta mud
-# (interparticle friction 0.1 against the sediment's 0.3; sedem has no cohesion yet, so the mud is
-# weak, not cohesive), so the delta holds thin mud layers. Otherwise examples/scenes/demo.yaml
+# The demo with mixed materials: every 80 ka, for 10 ka, the supply delivers a cohesive prodelta
+# mud (interparticle friction 0.1 against the sediment's 0.3, and breakable bonds: at the end of
+# each mud package's settle pause its discs bond to every mud disc within 4 m of touching, with a
+# tensile and shear strength of 3e8 N per m, about ten mud discs' weight), so the delta holds thin
+# cohesive mud layers that fracture as the fault moves. Otherwise examples/scenes/demo.yaml
 # (coarse resolution, ~1 minute on 2 cores). Every snapshot's `material` dataset says which disc
-# is which (0 sediment, 1 mud); tools/plot_delta.py colours by deposition time.
-# Units: lengths m, geological time ka, rates m/ka, model time s. x to the right, z up.
+# is which (0 sediment, 1 mud), its `bonds` block lists the intact bonds and the bonds broken since
+# the previous snapshot; tools/plot_delta.py colours by deposition time and marks the breaks.
+# The bond strengths are illustrative, not calibrated against a measured mud.
+# Units: lengths m, geological time ka, rates m/ka, model time s, forces N per m. x to the right,
+# z up.
 description: >-
-  Demo with a weak mud packet every 80 ka: Hardy (2018) Exp 1 at coarse resolution (radii x3,
-  K_n 1e9, 6 model s/ka), supply material switched to mud for 10 ka every 80 ka.
+  Demo with a cohesive mud packet every 80 ka: Hardy (2018) Exp 1 at coarse resolution (radii x3,
+  K_n 1e9, 6 model s/ka), supply material switched to bonded mud for 10 ka every 80 ka.
 
 domain:
   min: [-3200, -2000]
   max: [7000, 1000]           # the far wall moves +500 m with 1 km of slip
 gravity: [0, -9.81]
 viscous_damping: 1.0e5         # kg/s per metre of thickness (as Exp 1)
-effects: [viscous_damping, body_motion, strain_tracking]
+effects: [viscous_damping, body_motion, strain_tracking, bonds]
 threads: 2
 seed: 1
 
@@ -24,12 +29,16 @@ materials:
     shear_stiffness: 2.857142857142857e8   # 2/7 K_n
     friction: 0.3                      # repose calibration of Exp 1 (non-rotating discs)
     normal_damping_ratio: 0
-  - name: mud                          # prodelta mud: same discs, a fifth less density, weak
+  - name: mud                          # prodelta mud: same discs, a fifth less density, weak, bonded
     density: 1800
     normal_stiffness: 1.0e9
     shear_stiffness: 2.857142857142857e8
     friction: 0.1
     normal_damping_ratio: 0
+    bond:                              # stiffnesses default to the contact's (K_n, K_s)
+      tensile_strength: 3.0e8          # N per m: breaks when the bond's tension reaches it
+      shear_strength: 3.0e8            # N per m
+      max_gap_m: 4.0                   # pairs within 4 m of touching bond (the package still settles)
 
 bodies:
   - name: footwall                     # land at z = 0, fault face down at 60 degrees towards +x

@@ -119,15 +119,34 @@ SceneSpec demo() {
     return s;
 }
 
-// The demo with a weak mud (density 1800, friction 0.1) for 10 ka every 80 ka.
+// The demo with a weak cohesive mud (density 1800, friction 0.1, bonds of 3e8 N/m) for 10 ka
+// every 80 ka.
 SceneSpec demo_mud_packets() {
     SceneSpec s = demo();
+    s.effects.push_back("bonds");
     MaterialSpec mud = sediment(1e9);
     mud.name = "mud";
     mud.density = 1800;
     mud.friction = 0.1;
+    mud.cohesive = true;
+    mud.bond.tensile_strength = 3e8;
+    mud.bond.shear_strength = 3e8;
+    mud.bond.max_gap_m = 4.0;
     s.materials.push_back(mud);
     s.supply.material_windows = {{"mud", 80.0, 10.0, 80.0}};
+    return s;
+}
+
+// The demo with lithification from 100 ka of age or 300 m of burial, bonds of 1e8 N/m.
+SceneSpec demo_lithified() {
+    SceneSpec s = demo();
+    s.effects.push_back("bonds");
+    s.lithification.enabled = true;
+    s.lithification.age_ka = 100;
+    s.lithification.burial_depth_m = 300;
+    s.lithification.bond.tensile_strength = 1e8;
+    s.lithification.bond.shear_strength = 1e8;
+    s.lithification.bond.max_gap_m = 1.0;
     return s;
 }
 
@@ -144,6 +163,7 @@ const Example examples[] = {
     {"exp5_slip_halves.yaml", [] { return exp_slip_change(1.0); }},
     {"demo.yaml", demo},
     {"demo_mud_packets.yaml", demo_mud_packets},
+    {"demo_lithified.yaml", demo_lithified},
 };
 
 std::string read(const std::string &path) {
