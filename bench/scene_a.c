@@ -1,7 +1,7 @@
 /* scene_a: the Scene A kernel benchmark — a settled pile of 20,000 discs, timed in sedem.
  *
  *   bench_scene_a --dump settled.dump [--steps N] [--warmup N] [--threads T]
- *                 [--wall-left X] [--wall-right X] [--at-rest] [--rotation] [--rolling MU_R]
+ *                 [--wall-left X] [--wall-right X] [--at-rest] [--rotation] [--rolling MU_R] [--bonded]
  *
  * Reads a LAMMPS `write_dump all custom FILE id x y radius mass` snapshot (the peer scene's
  * settled.dump, see bench/README.md; optional vx vy columns are used as initial velocities),
@@ -90,6 +90,7 @@ static void usage(FILE *f) {
     fprintf(f,
             "usage: bench_scene_a (--dump PATH | --layer N) [--steps N] [--warmup N] [--threads T]\n"
             "                     [--wall-left X] [--wall-right X] [--at-rest] [--rotation] [--rolling MU_R]\n"
+            "                     [--bonded]\n"
             "                     [--write-state PATH]\n"
             "  --dump PATH    LAMMPS write_dump custom file with columns x y radius [id mass vx vy]\n"
             "  --layer N      instead of a dump: a packed layer of N discs (r %g m, %d rows, triangular\n"
@@ -104,6 +105,8 @@ static void usage(FILE *f) {
             "  --rotation     discs rotate (SEDEM_EFFECT_ROTATION), as LAMMPS's nve/sphere does\n"
             "  --rolling MU_R discs rotate with rolling resistance of coefficient MU_R (> 0) at every\n"
             "                 contact, walls included (SEDEM_EFFECT_ROLLING_RESISTANCE)\n"
+            "  --bonded       after the warm-up, bond every pair within 0.05 r_min of touching with bonds\n"
+            "                 too strong to break (SEDEM_EFFECT_BONDS): the cost of a fully bonded pile\n"
             "  --perturb      move the first disc by one unit in the last place of x: the size of a\n"
             "                 rounding-level difference, to compare two builds' trajectories against\n"
             "  --write-state PATH\n"
@@ -318,7 +321,7 @@ int main(int argc, char **argv) {
     const char *dump_path = NULL;
     uint64_t steps = 10000, warmup = 500, threads64 = 1;
     double wall_l = WALL_XL, wall_r = WALL_XR;
-    int use_v = 1, rotation = 0, perturb = 0;
+    int use_v = 1, rotation = 0, perturb = 0, bonded = 0;
     double rolling = 0.0; /* rolling friction of discs and walls; > 0 turns on rolling resistance */
     const char *state_path = NULL;
     uint64_t layer_n = 0;
@@ -329,6 +332,7 @@ int main(int argc, char **argv) {
         if (!strcmp(o, "--at-rest")) { use_v = 0; continue; }
         if (!strcmp(o, "--rotation")) { rotation = 1; continue; }
         if (!strcmp(o, "--perturb")) { perturb = 1; continue; }
+        if (!strcmp(o, "--bonded")) { bonded = 1; continue; }
         if (!v) { fprintf(stderr, "scene_a: %s needs a value\n", o); usage(stderr); return 2; }
         if (!strcmp(o, "--dump")) dump_path = v;
         else if (!strcmp(o, "--write-state")) state_path = v;
@@ -393,7 +397,7 @@ int main(int argc, char **argv) {
     sedem_options opt;
     sedem_options_init(&opt);
     opt.effects = SEDEM_EFFECT_VISCOUS_DAMPING | (rotation ? SEDEM_EFFECT_ROTATION : 0u) |
-                  (rolling > 0 ? SEDEM_EFFECT_ROLLING_RESISTANCE : 0u);
+                  (rolling > 0 ? SEDEM_EFFECT_ROLLING_RESISTANCE : 0u) | (bonded ? SEDEM_EFFECT_BONDS : 0u);
     opt.threads = (int)threads64;
     opt.domain_min[0] = dom_x0; opt.domain_min[1] = -1000.0;
     opt.domain_max[0] = dom_x1; opt.domain_max[1] = 5000.0;
@@ -457,6 +461,20 @@ int main(int argc, char **argv) {
     sedem_diagnostics_init(&dg);
     if (warmup > 0) CHECK(sedem_step(sim, warmup));
     CHECK(sedem_get_diagnostics(sim, &dg));
+    uint64_t bonds = 0;
+    if (bonded) {
+        size_t nd_ids = 0;
+        CHECK(sedem_get_disc_count(sim, &nd_ids));
+        uint64_t *ids = malloc((nd_ids ? nd_ids : 1) * sizeof *ids);
+        if (!ids) { fprintf(stderr, "scene_a: out of memory\n"); return 1; }
+        CHECK(sedem_get_ids(sim, ids, nd_ids, &nd_ids));
+        sedem_bond_params bp;
+        sedem_bond_params_init(&bp);
+        bp.tensile_strength = bp.shear_strength = 1e300;
+        CHECK(sedem_bond_touching(sim, nd_ids, ids, -1, 0.05 * r_min, &bp, &bonds));
+        free(ids);
+        CHECK(sedem_get_diagnostics(sim, &dg));
+    }
     const uint64_t rebuilds0 = dg.neighbour_rebuilds;
     const double cpd_warm = d.n ? 2.0 * (double)dg.contact_count / (double)d.n : 0.0;
 
@@ -469,11 +487,11 @@ int main(int argc, char **argv) {
     CHECK(sedem_get_disc_count(sim, &count));
     CHECK(sedem_get_lost_count(sim, &lost));
     const double nd = (double)d.n;
-    printf("SEDEM_BENCH threads=%d rotation=%d rolling=%g discs=%zu steps=%llu warmup=%llu seconds=%.6f ns_per_particle_step=%.3f "
+    printf("SEDEM_BENCH threads=%d rotation=%d rolling=%g bonds=%llu discs=%zu steps=%llu warmup=%llu seconds=%.6f ns_per_particle_step=%.3f "
            "contacts_per_disc=%.4f contacts_per_disc_after_warmup=%.4f contacts=%llu boundary_contacts=%llu "
            "coordination=%.4f rebuilds=%llu rebuilds_total=%llu max_overlap_ratio=%.4g kinetic_energy=%.6g "
            "lost=%llu dt=%.6g walls=%g,%g memory_bytes=%zu bytes_per_disc=%.1f\n",
-           (int)threads64, rotation, rolling, d.n, (unsigned long long)steps, (unsigned long long)warmup, seconds,
+           (int)threads64, rotation, rolling, (unsigned long long)bonds, d.n, (unsigned long long)steps, (unsigned long long)warmup, seconds,
            1e9 * seconds / (nd * (double)steps), 2.0 * (double)dg.contact_count / nd, cpd_warm,
            (unsigned long long)dg.contact_count, (unsigned long long)dg.boundary_contact_count,
            (2.0 * (double)dg.contact_count + (double)dg.boundary_contact_count) / nd,

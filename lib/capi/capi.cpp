@@ -533,11 +533,14 @@ SEDEM_API sedem_status sedem_get_bonds(const sedem_sim *sim, uint64_t *ids, doub
     return guard(sim, [&] {
         const sedem::BondStore &b = sim->sim.bonds();
         require_optional("sedem_get_bonds", "bonds", length, b.size(), needed);
-        for (std::size_t k = 0; k < b.size(); ++k) {
-            if (ids) { ids[2 * k] = b.id_a[k]; ids[2 * k + 1] = b.id_b[k]; }
-            if (tension) tension[k] = b.tension[k];
-            if (shear_force) shear_force[k] = b.shear_force[k];
-            if (created) created[k] = b.created[k];
+        std::vector<double> tn, sh;
+        if (tension || shear_force) sim->sim.bond_forces(tn, sh);
+        for (std::size_t q = 0; q < b.size(); ++q) {
+            const std::size_t k = b.by_id[q];
+            if (ids) { ids[2 * q] = b.id_a[k]; ids[2 * q + 1] = b.id_b[k]; }
+            if (tension) tension[q] = tn[k];
+            if (shear_force) shear_force[q] = sh[k];
+            if (created) created[q] = b.created[k];
         }
     });
 }

@@ -826,7 +826,25 @@ void Simulation::refresh_bonds() {
     }
     bonds_.compact([&present](std::size_t k) { return present[k] != 0; });
     bonds_dropped_ += before - bonds_.size();
+    bonds_.order_by_rows();
     bonds_.index(p_.size(), p_.rotation);
+}
+
+void Simulation::bond_forces(std::vector<double> &tension, std::vector<double> &shear) const {
+    tension.assign(bonds_.size(), 0.0);
+    shear.assign(bonds_.size(), 0.0);
+    if (bonds_.size() == 0) return;
+    const auto &order = id_order();
+    auto row_of = [&](std::uint64_t id) {
+        return *std::lower_bound(order.begin(), order.end(), id,
+                                 [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
+    };
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        const std::uint32_t i = row_of(bonds_.id_a[k]), j = row_of(bonds_.id_b[k]);
+        const double stretch = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]) - bonds_.rest[k];
+        tension[k] = stretch > 0.0 ? bonds_.kn[k] * stretch : 0.0;
+        shear[k] = bonds_.ks[k] * bonds_.us[k];
+    }
 }
 
 bond::Params Simulation::resolve_bond(std::uint64_t ra, std::uint64_t rb, const bond::Params &spec) const {
@@ -901,7 +919,7 @@ void Simulation::add_bonds_at(std::size_t n, const std::uint64_t *a, const std::
         check_explicit_step(k, "these bonds would make");
     }
     for (std::size_t k = 0; k < n; ++k) bonds_.push(keys[k].first, keys[k].second, params[k], rest[k], time_);
-    bonds_.sort();
+    bonds_.rekey();
     if (lists_valid_) refresh_bonds();
     forces_valid_ = false;
 }
@@ -1315,7 +1333,7 @@ Diagnostics Simulation::diagnostics() const {
     for (std::size_t k = 0; k < bonds_.size(); ++k) {
         const std::uint32_t i = bonds_.row_a[k], j = bonds_.row_b[k];
         const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-        d.elastic += bond::energy(std::sqrt(dx * dx + dy * dy), bonds_.rest[k], bonds_.us[k], bonds_.params[k]);
+        d.elastic += bond::energy(std::sqrt(dx * dx + dy * dy), bonds_.rest[k], bonds_.us[k], bonds_.params(k));
     }
     d.dissipation_tracked = p_.energy;
     if (p_.energy) {

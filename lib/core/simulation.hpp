@@ -100,8 +100,11 @@ public:
     std::uint64_t bond_touching_where(const std::function<bool(std::uint32_t)> &first,
                                       const std::function<bool(std::uint32_t)> &second, double max_gap,
                                       const bond::Params &spec);
-    // Intact bonds, sorted by (id_a, id_b), with the forces of the last evaluation.
+    // Intact bonds (stored in the order of their rows; by_id lists them by (id_a, id_b)).
     const BondStore &bonds() const { return bonds_; }
+    // Tension (>= 0) and shear force (N/m) of every intact bond, in bonds() order, from the current
+    // positions: those of the last force evaluation, since a run of steps ends with one.
+    void bond_forces(std::vector<double> &tension, std::vector<double> &shear) const;
     // Every break so far, in order of time (then ids).
     const std::vector<BondBreak> &bond_breaks() const { return bond_breaks_; }
     // Bonds dropped because a disc of theirs was removed or lost (not breaks).

@@ -424,48 +424,68 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
         escaped = esc;
     }
 
-    // The bonds' forces of the current positions (physics/bond.hpp), every thread of the region
-    // taking a fixed share of the bonds; the closing barrier makes every force visible to the
-    // blocks, which add each row's bonds in its fixed order (pass_share). A bond that breaks
-    // exerts nothing from this evaluation on; its break is kept in the thread's pending list.
+    // The bonds' forces of the current positions (physics/bond.hpp), each thread of the region
+    // taking a fixed share of the bonds, then a barrier that makes every force visible to the
+    // blocks, which add each row's bonds in its fixed order (pass_share). Branch-free so that it
+    // vectorises like the pair loop; a bond that breaks exerts nothing from this evaluation on,
+    // and the rare breaks are recorded afterwards by a scalar scan of the share that found them.
     static void bond_pass(Simulation &s, double dt_incr) {
         BondStore &bs = s.bonds_;
         const ParticleStore &p = s.p_;
         const std::int64_t nb = static_cast<std::int64_t>(bs.size());
+        const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+        const std::size_t k0 = static_cast<std::size_t>(nb * t / nt), k1 = static_cast<std::size_t>(nb * (t + 1) / nt);
         const double *__restrict x = p.x.data(), *__restrict y = p.y.data();
         const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data();
         const double *__restrict rad = p.radius.data(), *__restrict omega = p.omega.data();
         const std::uint32_t *__restrict ra = bs.row_a.data(), *__restrict rb = bs.row_b.data();
-        std::vector<BondBreak> &found = bs.pending[static_cast<std::size_t>(omp_get_thread_num())];
-        const double time = s.time_;
-#pragma omp for schedule(static)
-        for (std::int64_t kk = 0; kk < nb; ++kk) {
-            const std::size_t k = static_cast<std::size_t>(kk);
-            if (bs.state[k] != bond::intact) continue;  // broke earlier in this run: all zero
+        double *__restrict rest = bs.rest.data(), *__restrict kn = bs.kn.data(), *__restrict ks = bs.ks.data();
+        double *__restrict tensile = bs.tensile.data(), *__restrict strength = bs.shear.data();
+        double *__restrict us = bs.us.data(), *__restrict f = bs.f.data(), *__restrict fsh = bs.fs.data();
+        int found = 0;
+        // A bond broken earlier in the run has no stiffness and infinite strengths (settle
+        // removes it): it exerts nothing and never breaks again, with no test of its state here.
+#pragma omp simd reduction(+ : found)
+        for (std::size_t k = k0; k < k1; ++k) {
             const std::uint32_t i = ra[k], j = rb[k];
             const double dx = x[j] - x[i], dy = y[j] - y[i];
             const double d = std::sqrt(mul_add(dx, dx, dy * dy));
-            const double inv = d > 0.0 ? 1.0 / d : 0.0;
-            const double nx = d > 0.0 ? dx * inv : 1.0, ny = d > 0.0 ? dy * inv : 0.0;
+            const double inv = 1.0 / (d > 0.0 ? d : 1.0);  // coincident centres: no normal force
+            const double nx = dx * inv, ny = dy * inv;
             const double tx = -ny, ty = nx;
             double vt = mul_add(vx[j] - vx[i], tx, (vy[j] - vy[i]) * ty);
             if constexpr (E::rotation) vt -= mul_add(omega[i], rad[i], omega[j] * rad[j]);
-            double fn, fs, tension, shear;
-            const bond::Mode m = bond::evaluate(d, bs.rest[k], bs.us[k], vt * dt_incr, bs.params[k], fn, fs, tension, shear);
-            bs.f[2 * k] = mul_add(fn, nx, fs * tx);
-            bs.f[2 * k + 1] = mul_add(fn, ny, fs * ty);
-            if constexpr (E::rotation) { bs.ta[k] = rad[i] * fs; bs.tb[k] = rad[j] * fs; }
-            bs.tension[k] = fn;
-            bs.shear_force[k] = fs;
-            if (m != bond::intact) {
+            const double u = mul_add(vt, dt_incr, us[k]);
+            us[k] = u;
+            const double stretch = d - rest[k];
+            const double tension = stretch > 0.0 ? kn[k] * stretch : 0.0, shear = ks[k] * u;
+            const bool holds = (tension < tensile[k]) & (std::fabs(shear) < strength[k]);
+            const double fn = holds ? tension : 0.0, fs = holds ? shear : 0.0;
+            f[2 * k] = mul_add(fn, nx, fs * tx);
+            f[2 * k + 1] = mul_add(fn, ny, fs * ty);
+            if constexpr (E::rotation) fsh[k] = fs;
+            found += holds ? 0 : 1;
+        }
+        if (found > 0) {
+            std::vector<BondBreak> &rec = bs.pending[static_cast<std::size_t>(t)];
+            for (std::size_t k = k0; k < k1; ++k) {
+                const std::uint32_t i = ra[k], j = rb[k];
+                const double dx = x[j] - x[i], dy = y[j] - y[i];
+                const double d = std::sqrt(mul_add(dx, dx, dy * dy));
+                const double stretch = d - rest[k];
+                const double tension = stretch > 0.0 ? kn[k] * stretch : 0.0, shear = ks[k] * us[k];
+                const bool by_tension = !(tension < tensile[k]), by_shear = !(std::fabs(shear) < strength[k]);
+                if (!by_tension && !by_shear) continue;
+                const bond::Mode m = by_tension ? bond::tension : bond::shear;
                 bs.state[k] = m;
-                const bond::Params &q = bs.params[k];
-                const double stretch = d - bs.rest[k] > 0.0 ? d - bs.rest[k] : 0.0;
-                const double energy = 0.5 * q.kn * stretch * stretch + 0.5 * q.ks * bs.us[k] * bs.us[k];
-                found.push_back({bs.id_a[k], bs.id_b[k], time, 0.5 * (x[i] + x[j]), 0.5 * (y[i] + y[j]),
-                                 m == bond::tension ? tension : shear, energy, static_cast<std::uint8_t>(m)});
+                rec.push_back({bs.id_a[k], bs.id_b[k], s.time_, 0.5 * (x[i] + x[j]), 0.5 * (y[i] + y[j]),
+                               by_tension ? tension : shear, bond::energy(d, rest[k], us[k], bs.params(k)),
+                               static_cast<std::uint8_t>(m)});
+                kn[k] = ks[k] = 0.0;
+                tensile[k] = strength[k] = INFINITY;
             }
         }
+#pragma omp barrier
     }
 
     // The pass's blocks (none before the first build).
@@ -595,23 +615,24 @@ template <std::uint32_t Mask> struct Simulation::Stepper {
                         }
                     }
                 }
-                // 3b. Bond forces of the block's rows, each row's bonds in their fixed order.
+                // 3b. Bond forces of the block's rows, each row's bonds in their fixed order (an
+                //     entry 2 k + end: + the bond's force on its first disc, - on its second).
                 if constexpr (E::bonds) {
                     if (bonded) {
                         const std::uint32_t *__restrict bstart = s.bonds_.row_start.data(), *__restrict bent = s.bonds_.row_entry.data();
                         const vec2 *__restrict bf2 = reinterpret_cast<const vec2 *>(s.bonds_.f.data());
-                        const double *__restrict bta = s.bonds_.ta.data(), *__restrict btb = s.bonds_.tb.data();
-                        for (std::uint32_t r = r0; r < r1; ++r)
+                        const double *__restrict bfs = s.bonds_.fs.data(), *__restrict brad = s.p_.radius.data();
+                        for (std::uint32_t r = r0; r < r1; ++r) {
+                            vec2 sum = acc2[r - r0];
+                            double tq = 0.0;
                             for (std::uint32_t e = bstart[r]; e < bstart[r + 1]; ++e) {
-                                const std::uint32_t k = bent[e] >> 1;
-                                if (bent[e] & 1u) {
-                                    acc2[r - r0] -= bf2[k];
-                                    if constexpr (E::rotation) acc_t[r - r0] += btb[k];
-                                } else {
-                                    acc2[r - r0] += bf2[k];
-                                    if constexpr (E::rotation) acc_t[r - r0] += bta[k];
-                                }
+                                const std::uint32_t c = bent[e];
+                                sum += (1.0 - 2.0 * static_cast<double>(c & 1u)) * bf2[c >> 1];
+                                if constexpr (E::rotation) tq += bfs[c >> 1];
                             }
+                            acc2[r - r0] = sum;
+                            if constexpr (E::rotation) acc_t[r - r0] = mul_add(brad[r], tq, acc_t[r - r0]);
+                        }
                     }
                 }
                 // 4. Body forces and the end of the step, vectorised over the block's rows. A late row

@@ -545,10 +545,12 @@ io::SnapshotData DeltaRun::snapshot() const {
     if (sim_->effects() & effect::bonds) {
         io::SnapshotData::Bonds e;
         const BondStore &b = sim_->bonds();
-        for (std::size_t k = 0; k < b.size(); ++k) {
+        std::vector<double> tension, shear;
+        sim_->bond_forces(tension, shear);
+        for (std::uint32_t k : b.by_id) {  // ascending ids
             e.pairs.insert(e.pairs.end(), {b.id_a[k], b.id_b[k]});
-            e.tension.push_back(b.tension[k]);
-            e.shear_force.push_back(b.shear_force[k]);
+            e.tension.push_back(tension[k]);
+            e.shear_force.push_back(shear[k]);
         }
         const auto &br = sim_->bond_breaks();
         for (std::size_t k = std::min(break_mark_, br.size()); k < br.size(); ++k) {

@@ -146,11 +146,13 @@ TEST(Bonds, HangingChainHoldsAtItsStaticTensions) {
     EXPECT_TRUE(chain.sim.bond_breaks().empty());
     const BondStore &b = chain.sim.bonds();
     ASSERT_EQ(b.size(), static_cast<std::size_t>(n));
+    std::vector<double> tension, shear;
+    chain.sim.bond_forces(tension, shear);
     for (int k = 0; k < n; ++k) {
         const std::size_t e = b.find(chain.ids[k], chain.ids[k + 1]);
         ASSERT_LT(e, b.size());
         // At equilibrium from the start: the tension stays the static one (rounding only).
-        EXPECT_NEAR(b.tension[e], chain.tension[static_cast<std::size_t>(k)], 1e-6 * top) << "link " << k;
+        EXPECT_NEAR(tension[e], chain.tension[static_cast<std::size_t>(k)], 1e-6 * top) << "link " << k;
     }
 }
 
@@ -277,7 +279,9 @@ TEST(Bonds, RemovedDiscTakesItsBondsAndRowsFollowRebuilds) {
     ASSERT_GT(b.sim.rebuild_count(), 1u);
     EXPECT_EQ(b.sim.bonds().size(), made);
     double worst = 0;
-    for (double t : b.sim.bonds().tension) worst = std::max(worst, t);
+    std::vector<double> tension, shear;
+    b.sim.bond_forces(tension, shear);
+    for (double t : tension) worst = std::max(worst, t);
     EXPECT_LT(worst, 1.0);  // N/m, against a weight of ~7e4 per disc
     const std::uint64_t id = b.sim.particles().id[b.sim.id_order()[100]];
     std::size_t with = 0;
@@ -321,7 +325,7 @@ TEST(Bonds, BadBondsAreRefusedWhole) {
     EXPECT_EQ(sim.bonds().size(), 0u);
     sim.add_bonds(1, &b, &c, strength(1.0));
     EXPECT_EQ(sim.bonds().size(), 1u);
-    EXPECT_EQ(sim.bonds().params[0].kn, 1e8);  // the contact's stiffness by default
+    EXPECT_EQ(sim.bonds().kn[0], 1e8);  // the contact's stiffness by default
 }
 
 TEST(Bonds, StiffBondsLowerTheAutomaticTimeStep) {
