@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.hpp"
 #include "helpers.hpp"
@@ -337,4 +339,138 @@ TEST(Bonds, StiffBondsLowerTheAutomaticTimeStep) {
     p.kn = 4e8;
     sim.add_bonds(1, &a, &b, p);
     EXPECT_NEAR(sim.time_step(), 0.5 * dt0, 1e-12 * dt0);
+}
+
+namespace {
+// A bonded block: a triangular lattice of equal discs of radius r, `cols` discs wide (rows of
+// odd index one fewer, set in by r, so the sides are straight), `rows` high, every neighbour pair
+// bonded (tensile and shear strength T), standing on a frictionless floor.
+struct BondedBlock {
+    Simulation sim;
+    double r = 1.0, kn = 1e8, T;
+    int cols, rows;
+    double width() const { return 2.0 * r * cols; }
+    BondedBlock(int c, int n_rows, double tensile, double gy, double nu, bool plate)
+        : sim([&] {
+              SimulationOptions o = options(effect::bonds | effect::viscous_damping | (plate ? effect::body_motion : 0u), gy, nu);
+              o.domain_min[0] = o.domain_min[1] = -50.0;
+              o.domain_max[0] = 200.0;
+              o.domain_max[1] = 400.0;
+              return o;
+          }()),
+          T(tensile), cols(c), rows(n_rows) {
+        sim.add_material(material(kn, kn * 2 / 7, 0.5));
+        add_segment(sim, sim.add_body(0.0), -40.0, 0.0, 190.0, 0.0);
+        std::vector<double> xy, rad;
+        const double s = 1.0 - 1e-9;  // touching whatever the rounding
+        for (int j = 0; j < rows; ++j)
+            for (int i = 0; i < cols - (j % 2); ++i) {
+                xy.push_back(s * (2.0 * r * i + r + (j % 2) * r));
+                xy.push_back(r + s * j * std::sqrt(3.0) * r);
+                rad.push_back(r);
+            }
+        std::vector<std::int32_t> mat(rad.size(), 0);
+        std::vector<std::uint64_t> ids(rad.size());
+        sim.add_discs(rad.size(), xy.data(), rad.data(), mat.data(), nullptr, ids.data());
+        if (plate) {
+            plate_body = sim.add_body(0.0);
+            const double top = r + s * (rows - 1) * std::sqrt(3.0) * r + r;
+            add_segment(sim, plate_body, -40.0, top, 190.0, top);
+        }
+        bond::Params p;
+        p.tensile = p.shear = T;
+        sim.bond_touching(ids.size(), ids.data(), -1, 1e-6, p);
+    }
+    int plate_body = -1;
+    double top() const {
+        double z = -INFINITY;
+        for (std::size_t i = 0; i < sim.particles().size(); ++i) z = std::max(z, sim.particles().y[i] + r);
+        return z;
+    }
+    double weight() const {
+        double m = 0;
+        for (double v : sim.particles().mass) m += v;
+        return m * 9.81;
+    }
+    // Force (N/m) of the discs on the plate: K_n x overlap of those touching it.
+    double plate_force() const {
+        const double zp = sim.segments().ay[1];
+        double f = 0;
+        for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+            const double ov = sim.particles().y[i] + r - zp;
+            if (ov > 0) f += kn * ov;
+        }
+        return f;
+    }
+};
+
+// Unconfined compressive strength (Pa = N/m per m of width) of the bonded lattice: frictionless
+// plates close at a strain rate slow against the sample's wave time; q_u is the peak plate stress.
+double unconfined_strength(double T) {
+    // nu: 10% of the critical damping of one contact, so the sample's ringing dies out.
+    const double m = disc_mass(1.0), w0 = std::sqrt(1e8 / m);
+    BondedBlock s(12, 24, T, 0.0, 0.2 * m * w0, true);
+    const double h = s.top();
+    const double v = 2e-4 * h * w0 / 24.0;  // strain rate 2e-4 per wave time over the sample's rows
+    s.sim.set_body_motion(s.plate_body, 0.0, -v, 0.0, 0.0, 0.0);
+    double peak = 0.0;
+    const double dt = s.sim.time_step();
+    for (int k = 0; k < 4000; ++k) {
+        s.sim.step(20);
+        const double q = s.plate_force() / s.width();
+        peak = std::max(peak, q);
+        if (q < 0.5 * peak && s.sim.bond_breaks().size() > 20) break;  // past the peak: the sample has failed
+    }
+    (void)dt;
+    return peak;
+}
+}  // namespace
+
+// A cohesive column (a vertical cut on both sides) of a Mohr-Coulomb material stands while the
+// stress at its base, its weight over its width, is below the unconfined compressive strength
+// q_u = 2 c tan(45 deg + phi / 2): its critical height is H_c = q_u / gamma (gamma its unit
+// weight), the lower-bound stress field (uniaxial, vertical) being the column's own. Here q_u is
+// measured on the same bonded lattice by unconfined compression, and columns built at their
+// unstressed, loaded by gravity with damping near critical for their slowest mode (so without
+// dynamic overshoot), stand at 0.8 H_c and collapse at 1.25 H_c: the tolerance is the DEM's
+// emergent scatter around the plasticity solution, +-25% (measured with SEDEM_COLUMN_SCAN=1:
+// 0.61 and 0.81 H_c stand, the top settling 0.2-0.3% of the height; from 1.0 H_c the column
+// collapses, 60-93% of its bonds breaking).
+TEST(Bonds, CohesiveColumnStandsBelowItsCriticalHeightAndFailsAbove) {
+    const double T = 2e5;  // N/m: about 3 disc weights
+    const double qu = unconfined_strength(T);
+    ASSERT_GT(qu, 0.0);
+    const double m = disc_mass(1.0), w0 = std::sqrt(1e8 / m);
+    const int cols = 6;
+    // Rows for a base stress of f q_u: weight / width = f q_u (about cols - 1/2 discs a row).
+    auto rows_for = [&](double f) {
+        const double per_row = (cols - 0.5) * m * 9.81;
+        return static_cast<int>(std::lround(f * qu * 2.0 * cols / per_row));
+    };
+    const char *scan = std::getenv("SEDEM_COLUMN_SCAN");
+    std::vector<double> fs{0.8, 1.25};
+    if (scan) fs = {0.6, 0.8, 1.0, 1.1, 1.25, 1.5, 2.0};
+    for (const double f : fs) {
+        const int rows = rows_for(f);
+        ASSERT_GT(rows, 8) << "q_u " << qu;
+        ASSERT_LT(rows, 200) << "q_u " << qu;
+        // Damping near critical for the column's slowest (axial) mode, whose frequency is about
+        // w0 / rows: loaded without overshoot, yet free to collapse (a heavier damping caps the
+        // speed of any collapse at g m / nu).
+        BondedBlock col(cols, rows, T, -9.81, 2.0 * m * w0 / rows, false);
+        const double h0 = col.top();
+        const double base = col.weight() / col.width();
+        col.sim.advance(3000.0 / w0 * rows / 20.0);
+        const double drop = h0 - col.top();
+        const std::size_t broken = col.sim.bond_breaks().size();
+        if (scan) std::printf("q_u %g f %g rows %d drop %g of %g broken %zu of %zu\n", qu, base / qu, rows, drop, h0, broken, broken + col.sim.bonds().size());
+        const double share = static_cast<double>(broken) / static_cast<double>(broken + col.sim.bonds().size());
+        if (f < 1.0) {  // stands: settles elastically, a few bonds at the foot at most
+            EXPECT_LT(drop, 0.01 * h0) << "base stress " << base / qu << " q_u";
+            EXPECT_LT(share, 0.15) << "base stress " << base / qu << " q_u";
+        } else {  // collapses: most bonds break and the column slumps
+            EXPECT_GT(drop, 0.2 * h0) << "base stress " << base / qu << " q_u";
+            EXPECT_GT(share, 0.5) << "base stress " << base / qu << " q_u";
+        }
+    }
 }
