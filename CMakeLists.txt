@@ -120,8 +120,10 @@ add_library(sedem::sedem ALIAS sedem)
 add_library(sedem_bmi SHARED lib/bmi/bmi_sedem.cpp)
 target_link_libraries(sedem_bmi PUBLIC sedem)
 target_compile_options(sedem_bmi PRIVATE -Wall -Wextra)
+# Installed next to libsedem: it finds it there wherever the prefix is, under any linker default
+# (Debian links with --as-needed, so a consumer's own rpath does not reach libsedem's).
 set_target_properties(sedem_bmi PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${SEDEM_SOVERSION}
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON INSTALL_RPATH "$ORIGIN")
 target_link_options(sedem_bmi PRIVATE "LINKER:--no-undefined")
 add_library(sedem::sedem_bmi ALIAS sedem_bmi)
 
@@ -150,7 +152,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedemConfig.cmake ${CMAKE_CURRENT_BINA
 # Relocatable: the prefix is found from the .pc file's own place.
 file(RELATIVE_PATH SEDEM_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/sedem.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(cmake/sedem-bmi.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sedem-bmi.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedem.pc ${CMAKE_CURRENT_BINARY_DIR}/sedem-bmi.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # Language bindings (issue 5): Python (SWIG + numpy, bindings/python) and Fortran 2008
 # (bindings/fortran), each on by default when its tools are found (bindings/find_tools.cmake).

@@ -53,3 +53,5 @@ install(TARGETS sedem_bmi_fortran EXPORT sedemTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${SEDEM_FORTRAN_MODULE_DIR}/bmif_2_0.mod ${SEDEM_FORTRAN_MODULE_DIR}/sedem_bmi.mod
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sedem/fortran)
+configure_file(sedem-bmi-fortran.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sedem-bmi-fortran.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sedem-bmi-fortran.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
