@@ -129,6 +129,15 @@ module sedem
     integer(c_size_t) :: memory_bytes
   end type
 
+  !> sedem_area_balance: where a scene's supplied sediment went (m^2);
+  !> supplied_m2 = placed_m2 + unplaced_m2 + carried_m2.
+  type, bind(C), public :: sedem_area_balance
+    integer(c_size_t) :: struct_size
+    integer(c_int64_t) :: packages
+    real(c_double) :: supplied_m2, placed_m2, unplaced_m2, carried_m2
+    real(c_double) :: last_supplied_m2, last_placed_m2, last_unplaced_m2
+  end type
+
   !> sedem_package: a host-placed sediment package.
   type, bind(C), public :: sedem_package
     integer(c_size_t) :: struct_size
@@ -270,6 +279,7 @@ module sedem
   public :: sedem_scene_get_disc_records, sedem_scene_get_duration, sedem_scene_get_package_interval
   public :: sedem_scene_get_profile_spacing
   public :: sedem_scene_set_sea_level, sedem_scene_set_supply_rate, sedem_scene_get_supply_rate
+  public :: sedem_area_balance_init, sedem_scene_get_area_balance
   public :: sedem_scene_set_slip_rate, sedem_scene_get_slip_rate, sedem_scene_set_tilt_rate, sedem_scene_get_tilt_rate
   public :: sedem_strain_options_init, sedem_strain_between, sedem_grid_init, sedem_strain_grid
   public :: sedem_surface_profile, sedem_surface_profile_of
@@ -662,6 +672,16 @@ module sedem
       real(c_double), value :: area_m2_per_ka
       integer(c_int) :: status
     end function
+    subroutine sedem_area_balance_init(balance) bind(C, name="sedem_area_balance_init")
+      import :: sedem_area_balance
+      type(sedem_area_balance), intent(inout) :: balance
+    end subroutine
+    function sedem_scene_get_area_balance(sim, balance) bind(C, name="sedem_scene_get_area_balance") result(status)
+      import :: c_ptr, c_int, sedem_area_balance
+      type(c_ptr), value :: sim
+      type(sedem_area_balance), intent(inout) :: balance
+      integer(c_int) :: status
+    end function
     function sedem_scene_get_supply_rate(sim, area_m2_per_ka) bind(C, name="sedem_scene_get_supply_rate") &
         result(status)
       import :: c_ptr, c_int, c_double
@@ -964,6 +984,7 @@ module sedem
     procedure :: scene_set_tilt_rate => sim_scene_set_tilt_rate
     procedure :: scene_tilt_rate => sim_scene_tilt_rate
     procedure :: scene_supply_rate => sim_scene_supply_rate
+    procedure :: scene_area_balance => sim_scene_area_balance
     procedure :: scene_deposition_times => sim_scene_deposition_times
     procedure :: scene_disc_records => sim_scene_disc_records
     procedure :: scene_duration => sim_scene_duration
@@ -1748,6 +1769,16 @@ contains
   end function
 
   !> Supply rate now (m^2 of disc area per ka).
+  !> Where the supplied sediment went (m^2): supplied = placed + unplaced + carried.
+  function sim_scene_area_balance(this, balance) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    type(sedem_area_balance), intent(out) :: balance
+    integer(c_int) :: st
+    call sim_reset(this)
+    call sedem_area_balance_init(balance)
+    st = sedem_scene_get_area_balance(this%handle, balance)
+  end function
+
   function sim_scene_supply_rate(this, area_m2_per_ka) result(st)
     class(sedem_simulation), intent(inout) :: this
     real(c_double), intent(out) :: area_m2_per_ka

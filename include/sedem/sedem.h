@@ -550,6 +550,27 @@ SEDEM_API sedem_status sedem_scene_get_slip_rate(const sedem_sim *sim, double *s
 SEDEM_API sedem_status sedem_scene_set_tilt_rate(sedem_sim *sim, double tilt_rate_deg_per_ka);
 SEDEM_API sedem_status sedem_scene_get_tilt_rate(const sedem_sim *sim, double *tilt_rate_deg_per_ka);
 
+/* Where the supplied sediment went, so none goes missing silently. Over the packages due so far
+ * (the first at 0 ka, then one every package interval, while before the end of the run):
+ *   supplied_m2 = placed_m2 + unplaced_m2 + carried_m2     (exact up to rounding)
+ * placed: area of the discs placed; unplaced: area a package could not place because the space
+ * below sea level was full (lost to the run; the package's log says when); carried: what the
+ * next package owes (negative: the last disc of a package overshot its area, and the next places
+ * that much less). The last_* fields are the most recent package's. */
+typedef struct sedem_area_balance {
+    size_t struct_size;           /* sizeof(sedem_area_balance); set by sedem_area_balance_init */
+    uint64_t packages;            /* packages due so far */
+    double supplied_m2;           /* supply rate x package interval, summed over the packages */
+    double placed_m2;
+    double unplaced_m2;
+    double carried_m2;
+    double last_supplied_m2, last_placed_m2, last_unplaced_m2;
+} sedem_area_balance;
+
+SEDEM_API void sedem_area_balance_init(sedem_area_balance *balance);
+/* SEDEM_ERR_WRONG_ORDER on a simulator not made from a scene. */
+SEDEM_API sedem_status sedem_scene_get_area_balance(const sedem_sim *sim, sedem_area_balance *balance);
+
 /* Deposition time (ka) of every disc, ascending id order (NaN for discs the host added itself). */
 SEDEM_API sedem_status sedem_scene_get_deposition_times(const sedem_sim *sim, double *out, size_t length,
                                                         size_t *needed);

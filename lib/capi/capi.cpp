@@ -826,6 +826,35 @@ SEDEM_API sedem_status sedem_scene_get_tilt_rate(const sedem_sim *sim, double *r
     });
 }
 
+SEDEM_API void sedem_area_balance_init(sedem_area_balance *b) {
+    if (!b) return;
+    *b = sedem_area_balance{};
+    b->struct_size = sizeof *b;
+}
+
+SEDEM_API sedem_status sedem_scene_get_area_balance(const sedem_sim *sim, sedem_area_balance *b) {
+    SEDEM_HANDLE("sedem_scene_get_area_balance");
+    return guard(sim, [&] {
+        require("sedem_scene_get_area_balance", b);
+        require_struct("sedem_scene_get_area_balance", b->struct_size, sizeof(sedem_area_balance));
+        const auto &d = scene_of(sim, "sedem_scene_get_area_balance");
+        sedem_area_balance out = *b;
+        out.packages = d.packages().size();
+        out.supplied_m2 = d.area_supplied_m2();
+        out.placed_m2 = d.area_placed_m2();
+        out.unplaced_m2 = d.area_unplaced_m2();
+        out.carried_m2 = d.area_carried_m2();
+        out.last_supplied_m2 = out.last_placed_m2 = out.last_unplaced_m2 = 0.0;
+        if (!d.packages().empty()) {
+            const auto &p = d.packages().back();
+            out.last_supplied_m2 = p.area_supplied_m2;
+            out.last_placed_m2 = p.area_placed_m2;
+            out.last_unplaced_m2 = p.area_unplaced_m2;
+        }
+        *b = out;
+    });
+}
+
 SEDEM_API sedem_status sedem_scene_get_supply_rate(const sedem_sim *sim, double *area_m2_per_ka) {
     SEDEM_HANDLE("sedem_scene_get_supply_rate");
     return guard(sim, [&] {

@@ -427,7 +427,7 @@ void DeltaRun::place_package(int k) {
         // this one): the overshoot carries on to later packages.
         debt_ = req.area;
         supplied_ += supplied;
-        packages_.push_back({k, t, sl, NAN, req.area, 0.0, 0, true});
+        packages_.push_back({k, t, sl, NAN, req.area, 0.0, 0, true, supplied, 0.0});
         return;
     }
     req.radius = radius_;
@@ -455,7 +455,8 @@ void DeltaRun::place_package(int k) {
         unplaced_ += req.area - res.area_placed;
         debt_ = 0.0;
     }
-    packages_.push_back({k, t, sl, shore, req.area, res.area_placed, res.placed.size(), res.complete});
+    packages_.push_back({k, t, sl, shore, req.area, res.area_placed, res.placed.size(), res.complete, supplied,
+                         res.complete ? 0.0 : req.area - res.area_placed});
 }
 
 void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_output) {

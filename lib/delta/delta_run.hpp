@@ -39,6 +39,8 @@ struct PackageLog {
     double area_placed_m2;
     std::size_t discs;
     bool complete;            // false: no accommodation left; the rest of the area is reported lost
+    double area_supplied_m2 = 0.0;   // this package's supply (rate x interval)
+    double area_unplaced_m2 = 0.0;   // what it could not place (complete false)
 };
 
 // A scene's analysis settings with the zero lengths derived from its supply's radii
@@ -100,6 +102,9 @@ public:
     double area_supplied_m2() const { return supplied_; }
     double area_placed_m2() const { return placed_; }
     double area_unplaced_m2() const { return unplaced_; }
+    // Area the next package owes (negative: the last one overshot): supplied = placed +
+    // unplaced + carried.
+    double area_carried_m2() const { return debt_; }
 
     // Per-disc record, indexed by disc id.
     struct DiscRecord {

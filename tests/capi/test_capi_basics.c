@@ -400,6 +400,9 @@ static void test_null_handle_every_function(void **state) {
         ASSERT_NULL_HANDLE(sedem_add_bonds(NULL, 1, &id, &id, &bp), "sedem_add_bonds");
         ASSERT_NULL_HANDLE(sedem_bond_touching(NULL, 1, &id, -1, 0.0, &bp, &u64), "sedem_bond_touching");
         ASSERT_NULL_HANDLE(sedem_get_bond_counts(NULL, &u64, &u64, &u64), "sedem_get_bond_counts");
+        sedem_area_balance ab;
+        sedem_area_balance_init(&ab);
+        ASSERT_NULL_HANDLE(sedem_scene_get_area_balance(NULL, &ab), "sedem_scene_get_area_balance");
         ASSERT_NULL_HANDLE(sedem_get_bonds(NULL, ubuf, buf, buf, buf, 1, &sz), "sedem_get_bonds");
         ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");
     }

@@ -252,6 +252,52 @@ static void test_host_sets_sea_level_and_supply(void **state) {
     sedem_destroy(sim);
 }
 
+/* A host that overfills the basin: every square metre supplied is reported, placed (the discs in
+ * the simulator add up to it), unplaced for want of accommodation, or carried to the next package:
+ * supplied = placed + unplaced + carried. */
+static void test_area_balance_of_an_overfilled_basin(void **state) {
+    (void)state;
+    sedem_sim *sim = NULL;
+    ASSERT_OK(NULL, sedem_create_from_scene_text(kScene, "inline.yaml", &sim));
+    sedem_area_balance b;
+    sedem_area_balance_init(&b);
+    assert_int_equal(b.struct_size, sizeof b);
+    ASSERT_OK(sim, sedem_scene_get_area_balance(sim, &b));
+    assert_int_equal(b.packages, 0);
+    ASSERT_DBL_EQ(b.supplied_m2, 0.0);
+    /* Sea level held at 0: 140,000 m^2 of basin below it; 200,000 m^2 supplied per package. */
+    ASSERT_OK(sim, sedem_scene_set_sea_level(sim, 0.0));
+    ASSERT_OK(sim, sedem_scene_set_supply_rate(sim, 20000.0));
+    ASSERT_OK(sim, sedem_scene_run_until(sim, 35.0)); /* packages at 0, 10, 20, 30 ka */
+    ASSERT_OK(sim, sedem_scene_get_area_balance(sim, &b));
+    assert_int_equal(b.packages, 4);
+    ASSERT_NEAR(b.supplied_m2, 800000.0, 1e-12, 0.0);
+    assert_true(b.unplaced_m2 > 0.5 * b.supplied_m2);
+    assert_true(b.placed_m2 > 0.0 && b.placed_m2 < 140000.0);
+    ASSERT_NEAR(b.placed_m2 + b.unplaced_m2 + b.carried_m2, b.supplied_m2, 1e-12, 1e-6);
+    /* The discs in the simulator are the placed area (none lost). */
+    size_t n, need;
+    ASSERT_OK(sim, sedem_get_disc_count(sim, &n));
+    double *r = malloc(n * sizeof *r);
+    ASSERT_OK(sim, sedem_get_field(sim, SEDEM_FIELD_RADIUS, r, n, &need));
+    double area = 0;
+    for (size_t k = 0; k < n; ++k) area += CAPI_PI * r[k] * r[k];
+    ASSERT_NEAR(area, b.placed_m2, 1e-9, 1e-6);
+    free(r);
+    /* The basin was full before the last package: it placed nothing and lost all it was due. */
+    ASSERT_DBL_EQ(b.last_supplied_m2, 200000.0);
+    ASSERT_DBL_EQ(b.last_placed_m2, 0.0);
+    assert_true(b.last_unplaced_m2 >= 200000.0 - 2 * CAPI_PI * 30 * 30);
+    sedem_area_balance bad = b;
+    bad.struct_size = sizeof(size_t);
+    ASSERT_FAIL(sim, sedem_scene_get_area_balance(sim, &bad), SEDEM_ERR_INVALID_ARGUMENT, "struct_size");
+    ASSERT_FAIL(sim, sedem_scene_get_area_balance(sim, NULL), SEDEM_ERR_NULL_ARGUMENT, "sedem_scene_get_area_balance");
+    sedem_destroy(sim);
+    sedem_sim *plain = capi_create(0, 0.0, -9.81);
+    ASSERT_FAIL(plain, sedem_scene_get_area_balance(plain, &b), SEDEM_ERR_WRONG_ORDER, "scene");
+    sedem_destroy(plain);
+}
+
 /* The per-disc records: deposition time as sedem_scene_get_deposition_times gives it, package and
  * packet from it (10 ka packages, 20 ka packets: the scene's defaults are 40; kScene sets none),
  * depth below sea level at deposition positive, cumulative strain only with its effect. */
@@ -354,6 +400,7 @@ int capi_run_scene(void) {
         cmocka_unit_test(test_package_bad_input),
         cmocka_unit_test(test_scene_from_text_runs),
         cmocka_unit_test(test_host_sets_sea_level_and_supply),
+        cmocka_unit_test(test_area_balance_of_an_overfilled_basin),
         cmocka_unit_test(test_disc_records),
         cmocka_unit_test(test_bad_scene_names_line_and_key),
         cmocka_unit_test(test_scene_calls_need_a_scene),

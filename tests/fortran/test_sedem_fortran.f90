@@ -257,6 +257,7 @@ contains
     type(sedem_simulation) :: sim, missing
     type(sedem_front) :: front
     type(sedem_front_options) :: fo
+    type(sedem_area_balance) :: ab
     character(len=:), allocatable :: yaml
     character(len=1), parameter :: nl = new_line('a')
     real(c_double), allocatable :: dep(:), pkg(:), x(:), z(:), xy(:, :), r(:), segs(:, :), z_of(:)
@@ -332,6 +333,9 @@ contains
     call check_status(sim%scene_run_until(28.0_c_double), SEDEM_OK, 'run on with the host values')
     call check_status(sim%scene_sea_level(sl), SEDEM_OK, 'scene_sea_level')
     call check(sl == -30.0_c_double, 'held sea level')
+    call check_status(sim%scene_area_balance(ab), SEDEM_OK, 'scene_area_balance')
+    call check(ab%packages > 0 .and. abs(ab%placed_m2 + ab%unplaced_m2 + ab%carried_m2 - ab%supplied_m2) <= &
+               1e-9_c_double * ab%supplied_m2, 'area balance adds up')
     call sim%destroy()
 
     call check_status(missing%from_scene_file('/nonexistent/scene.yaml'), SEDEM_ERR_INVALID_ARGUMENT, 'missing file')

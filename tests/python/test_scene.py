@@ -227,6 +227,10 @@ def test_host_sets_sea_level_and_supply():
         with pytest.raises(sedem.InvalidArgumentError, match="supply rate"):
             s.set_supply_rate(-1.0)
         assert s.sea_level_m == -30.0 and s.supply_rate == 3000.0
+        # Where the supply went (the overfilled-basin figures are the C API test's).
+        b = s.area_balance
+        assert isinstance(b, sedem.AreaBalance) and b.packages >= 1
+        assert b.supplied_m2 == pytest.approx(b.placed_m2 + b.unplaced_m2 + b.carried_m2, rel=1e-12)
     with sedem.Simulation() as plain:
         with pytest.raises(sedem.WrongOrderError, match="scene"):
             capi.scene_set_sea_level(plain.handle, 1.0)

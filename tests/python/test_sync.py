@@ -79,7 +79,8 @@ def test_error_classes_cover_every_status(source_dir):
 
 
 @pytest.mark.parametrize("dataclass,struct", [
-    (sedem.Diagnostics, capi.diagnostics), (sedem.Front, capi.front), (sedem.Instability, capi.instability)])
+    (sedem.Diagnostics, capi.diagnostics), (sedem.Front, capi.front), (sedem.Instability, capi.instability),
+    (sedem.AreaBalance, capi.area_balance)])
 def test_dataclasses_have_every_struct_field(dataclass, struct):
     assert list(dataclass.__dataclass_fields__) == struct_fields(struct)
 

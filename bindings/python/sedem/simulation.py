@@ -17,7 +17,7 @@ from ._convert import (fill_struct, float_array, id_array, per_disc, struct_dict
 from .constants import (Effect, Field, InstabilityCause, accuracy_value, disc_record_value, effect_flags,
                         field_value, placement_value)
 
-__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult"]
+__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +85,28 @@ class PackageResult:
     placed: int
     area_placed: float
     complete: bool
+
+
+@dataclass(frozen=True)
+class AreaBalance:
+    """Where a scene's supplied sediment went (``sedem_area_balance``), over the packages due so
+    far: supplied_m2 = placed_m2 + unplaced_m2 + carried_m2.
+
+    packages: packages due so far.
+    supplied_m2: supply rate x package interval, summed over the packages (m^2).
+    placed_m2: area of the discs placed (m^2).
+    unplaced_m2: area no accommodation below sea level took, lost to the run (m^2).
+    carried_m2: what the next package owes (negative: the last disc overshot; m^2).
+    last_supplied_m2, last_placed_m2, last_unplaced_m2: the most recent package's (m^2).
+    """
+    packages: int
+    supplied_m2: float
+    placed_m2: float
+    unplaced_m2: float
+    carried_m2: float
+    last_supplied_m2: float
+    last_placed_m2: float
+    last_unplaced_m2: float
 
 
 def _dataclass_from(cls, struct, **override):
@@ -572,6 +594,14 @@ class Scene(Simulation):
     def supply_rate(self):
         """Sediment supply rate now (m^2 of disc area per ka)."""
         return capi.scene_get_supply_rate(self.handle)
+
+    @property
+    def area_balance(self):
+        """Where the supplied sediment went (:class:`AreaBalance`): supplied = placed + unplaced
+        + carried, over the packages due so far."""
+        b = capi.area_balance()
+        capi.scene_get_area_balance(self.handle, b)
+        return _dataclass_from(AreaBalance, b)
 
     def set_slip_rate(self, slip_rate_m_per_ka):
         """Basement motion from a host: from now on the scene's fault slips at this rate (m/ka
