@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -545,6 +546,19 @@ SceneSpec parse_scene_text(const std::string &text, const std::string &name) {
 }
 
 SceneSpec parse_scene_file(const std::string &path) {
+    // A scene is a small text file: a device (/dev/zero) or a huge file would be read until memory
+    // runs out.
+    {
+        std::error_code ec;
+        const auto st = std::filesystem::status(path, ec);
+        if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+            throw SceneError(SEDEM_ERR_INVALID_ARGUMENT, path, 0, 0, "", "not a regular file (a scene is a YAML text file)");
+        const auto size = std::filesystem::is_regular_file(st) ? std::filesystem::file_size(path, ec) : 0;
+        constexpr std::uintmax_t max_size = 64u << 20;
+        if (!ec && size > max_size)
+            throw SceneError(SEDEM_ERR_INVALID_ARGUMENT, path, 0, 0, "",
+                             "the file is " + std::to_string(size) + " bytes; a scene file is at most 64 MiB");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         const int err = errno;

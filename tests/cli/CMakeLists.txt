@@ -3,3 +3,8 @@ add_test(NAME cli_analyse
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_analyse.sh $<TARGET_FILE:sedem_cli> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/analyse_check)
 set_tests_properties(cli_analyse PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "check_analyse: passed")
+# Environment errors end in a message and a documented exit code, SIGTERM in a clean stop.
+add_test(NAME cli_errors
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_errors.sh $<TARGET_FILE:sedem_cli> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/errors_check)
+set_tests_properties(cli_errors PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "check_errors: passed")

@@ -32,6 +32,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <new>
+#include <stdexcept>
 #include <optional>
 #include <iostream>
 #include <unistd.h>
@@ -47,6 +49,38 @@
 namespace {
 std::atomic<bool> g_stop{false};
 void on_sigint(int) { g_stop = true; }
+
+// Exit codes (documented in --help): 0 done, 1 bad command line (CLI11), 2 an error in the input
+// or the environment (scene, files, paths), 3 out of memory, 4 an internal error, 130 stopped by
+// SIGINT or SIGTERM with every snapshot so far written.
+constexpr int kExitError = 2, kExitMemory = 3, kExitInternal = 4;
+
+// Runs a subcommand and turns every exception into one message and an exit code, so no error
+// ends in std::terminate (an abort and a core dump for a full disk or a bad --out path).
+template <class F> int guarded(F &&body) {
+    try {
+        return body();
+    } catch (const sedem::Error &e) {
+        std::fprintf(stderr, "sedem: %s\n", e.what());
+        return kExitError;
+    } catch (const std::filesystem::filesystem_error &e) {
+        std::fprintf(stderr, "sedem: %s\n", e.what());
+        return kExitError;
+    } catch (const std::bad_alloc &) {
+        std::fprintf(stderr, "sedem: out of memory (a scene too large for this machine, or absurd values: thread "
+                             "count, rates, durations)\n");
+        return kExitMemory;
+    } catch (const std::length_error &e) {
+        std::fprintf(stderr, "sedem: out of memory: %s (absurd sizes in the input?)\n", e.what());
+        return kExitMemory;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "sedem: internal error: %s\n", e.what());
+        return kExitInternal;
+    } catch (...) {
+        std::fprintf(stderr, "sedem: internal error\n");
+        return kExitInternal;
+    }
+}
 
 std::string hms(double seconds) {
     if (!(seconds >= 0) || seconds > 1e7) return "--:--:--";
@@ -345,6 +379,9 @@ int analyse_run(const std::string &path, std::string csv, bool write, double ban
 int main(int argc, char **argv) {
     CLI::App app{"sedem " + sedem::version_string() + ": discrete element models of Gilbert-type deltas"};
     app.require_subcommand(1);
+    app.footer("Exit codes: 0 done; 1 bad command line; 2 an error in the input or the environment (scene, files, "
+               "paths); 3 out of memory; 4 internal error; 130 stopped by Ctrl-C or SIGTERM (every snapshot so far "
+               "is written).");
     auto *run_cmd = app.add_subcommand("run", "Run a scene (YAML); with no scene, the built-in demo");
     std::string scene_path, out_dir = "out";
     bool quiet = false;
@@ -419,28 +456,15 @@ int main(int argc, char **argv) {
     biax_cmd->add_flag("--quiet", ba.quiet, "No progress lines");
     CLI11_PARSE(app, argc, argv);
 
-    if (*an_cmd) {
-        try {
-            return analyse_run(an_path, an_csv, !an_no_write, an_band_strain);
-        } catch (const sedem::Error &e) {
-            std::fprintf(stderr, "sedem: %s\n", e.what());
-            return 2;
-        }
-    }
-    if (*cal_cmd) {
-        try {
-            return *biax_cmd ? calibrate_biaxial(ba) : calibrate_repose(ra);
-        } catch (const sedem::Error &e) {
-            std::fprintf(stderr, "sedem: %s\n", e.what());
-            return 2;
-        }
-    }
+    if (*an_cmd) return guarded([&] { return analyse_run(an_path, an_csv, !an_no_write, an_band_strain); });
+    if (*cal_cmd) return guarded([&] { return *biax_cmd ? calibrate_biaxial(ba) : calibrate_repose(ra); });
 
-    try {
+    return guarded([&] {
         sedem::scene::SceneSpec spec =
             scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(scene_path);
         if (threads >= 0) spec.threads = threads;
         std::signal(SIGINT, on_sigint);
+        std::signal(SIGTERM, on_sigint);
         const bool bar = !quiet && isatty(STDERR_FILENO);
         const auto t0 = std::chrono::steady_clock::now();
         const double duration = spec.time.duration_ka;
@@ -494,8 +518,5 @@ int main(int argc, char **argv) {
                 std::fprintf(stderr, "warning: package %d at %.1f ka placed %.0f of %.0f m^2: no accommodation left\n",
                              p.index, p.time_ka, p.area_placed_m2, p.area_target_m2);
         return g_stop ? 130 : 0;
-    } catch (const sedem::Error &e) {
-        std::fprintf(stderr, "sedem: %s\n", e.what());
-        return 2;
-    }
+    });
 }
