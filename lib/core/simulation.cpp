@@ -953,16 +953,20 @@ std::uint64_t Simulation::bond_touching_where(const std::function<bool(std::uint
                                               const bond::Params &spec) {
     if (!(opt_.effects & effect::bonds)) fail(SEDEM_ERR_EFFECT_OFF, "bonds need SEDEM_EFFECT_BONDS");
     check_bond_spec(spec);
-    // Pairs within the gap are all in fresh lists only if it does not exceed the skin.
     if (!finite(max_gap) || max_gap < 0)
         fail(SEDEM_ERR_INVALID_ARGUMENT, "bond_touching: max_gap (m) must be finite and >= 0, got ", max_gap);
+    // Fresh lists hold every pair closer than R + skin: a larger gap would miss pairs. (Before the
+    // first build the skin is not known yet; that build sets it.)
+    auto check_gap = [&] {
+        if (max_gap > skin_)
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "bond_touching: max_gap ", max_gap, " m exceeds the neighbour skin ", skin_,
+                 " m (sedem_options.neighbour_skin)");
+    };
+    if (skin_ > 0) check_gap();
     if (p_.size() == 0) return 0;
     settle_bonds();
-    snapshot_history();
-    rebuild();  // fresh lists hold every pair closer than R + skin
-    if (max_gap > skin_)
-        fail(SEDEM_ERR_INVALID_ARGUMENT, "bond_touching: max_gap ", max_gap, " m exceeds the neighbour skin ", skin_,
-             " m (sedem_options.neighbour_skin)");
+    rebuild();
+    check_gap();
     std::vector<std::uint64_t> a, b;
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
         const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];

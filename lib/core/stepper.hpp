@@ -13,6 +13,8 @@
 //                    partner is in the block; x and y move as one 16-byte value
 //   3. wall contacts every disc-segment candidate of the block in one branch-free loop that
 //                    vectorises (boundaries/wall_contact.hpp), each then added to its row
+//   3b. bonds        [bonds effect] each row's bonds, whose forces a pass over all bonds at the
+//                    start of the step computed (bond_pass), added in the row's fixed order
 //   4. end of step   gravity [+ viscous damping], the closing half-kick v += dt/2 F/m, then the next
 //                    step's half-kick and drift v += dt/2 F/m, x += dt v [+ rotation]; vectorised
 // Between passes the bodies move and the neighbour list is rebuilt when the displacement since the
