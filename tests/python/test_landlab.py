@@ -3,6 +3,7 @@
 metadata conventions, the fields it creates and writes, topography equal to Scene.surface_profile
 at the nodes' x, sea level and supply from the grid reaching the run, and time bookkeeping."""
 import math
+import warnings
 import subprocess
 import sys
 
@@ -298,6 +299,25 @@ def test_supply_from_the_grid_field_or_the_parameter(scene_file):
         with pytest.raises(ValueError, match="volume-per-width"):
             c.run_one_step(10_000.0)
         assert (c.current_time, c.scene.disc_count, c.scene.supply_rate) == (t, n, 1000.0)
+
+
+def test_sediment_without_accommodation_is_reported(scene_file):
+    """A host that overfills the basin (held sea level 0: 140,000 m^2 below it; 20 m^2/yr is
+    200,000 m^2 a package) is warned at the step that lost sediment, and area_balance adds up."""
+    g = section()
+    g.at_grid["sea_level__elevation"] = 0.0
+    with DeltaFront(g, scene_file, sediment_supply_rate=20.0) as c:
+        with pytest.warns(RuntimeWarning, match="found no accommodation"):
+            c.run_one_step(20_000.0)
+        b = c.area_balance
+        assert b.unplaced_m2 > 0.0
+        assert b.supplied_m2 == pytest.approx(b.placed_m2 + b.unplaced_m2 + b.carried_m2, rel=1e-12)
+    g = section()
+    with DeltaFront(g, scene_file) as c:                 # the scene's 1000 m^2/ka fits: no warning
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            c.run_one_step(10_000.0)
+        assert c.area_balance.unplaced_m2 == 0.0
 
 
 # ---- time -----------------------------------------------------------------------------------

@@ -15,6 +15,7 @@ This module needs ``landlab`` (which brings ``bmipy``); ``import sedem`` does no
 """
 import math
 import os
+import warnings
 
 import numpy as np
 
@@ -327,11 +328,25 @@ class DeltaFront(Component):
         bmi.set_value(_BMI_SEA_LEVEL, np.array([sea]))
         if supply is not None:
             bmi.set_value(_BMI_SUPPLY, np.array([supply]))
+        unplaced_before = self.scene.area_balance.unplaced_m2
         try:
             bmi.update_until(target)
         finally:
             self._current_time = bmi.get_current_time()
+        lost = self.scene.area_balance.unplaced_m2 - unplaced_before
+        if lost > 0.0:
+            # Sediment the basin had no room for below sea level: the host must know it went
+            # missing (the component's area_balance gives the totals).
+            warnings.warn(f"{self._name}: {lost:.6g} m^2 of the supplied sediment found no accommodation below "
+                          f"sea level in this step and was not placed (see area_balance)", RuntimeWarning,
+                          stacklevel=2)
         self._write_fields()
+
+    @property
+    def area_balance(self):
+        """Where the supplied sediment went so far (:class:`sedem.AreaBalance`, m^2): supplied =
+        placed + unplaced (no accommodation) + carried to the next package."""
+        return self.scene.area_balance
 
     def initialize_optional_output_fields(self):
         """Create the optional output fields (without overwriting existing ones) and fill them
