@@ -52,6 +52,9 @@ const Var kVars[] = {
     {"channel_exit_water_sediment~bedload__volume-per-width_rate", kGridScalar, "m2 yr-1", Type::f64, true, true, Needs::nothing},
     {kSlip, kGridScalar, "m yr-1", Type::f64, true, true, Needs::fault},
     {kTilt, kGridScalar, "degree yr-1", Type::f64, true, true, Needs::tilt},
+    {"delta_sediment~supplied__area", kGridScalar, "m2", Type::f64, false, true, Needs::nothing},
+    {"delta_sediment~placed__area", kGridScalar, "m2", Type::f64, false, true, Needs::nothing},
+    {"delta_sediment~unplaced__area", kGridScalar, "m2", Type::f64, false, true, Needs::nothing},
     {"sea_bottom_surface__elevation", kGridProfile, "m", Type::f64, false, true, Needs::nothing},
     {"bedrock_surface__elevation", kGridProfile, "m", Type::f64, false, true, Needs::nothing},
     {"sea_bottom_sediment__thickness", kGridProfile, "m", Type::f64, false, true, Needs::nothing},
@@ -226,6 +229,12 @@ std::vector<double> values_f64(const Model &m, const Var &v) {
         double r = 0;
         check(sedem_scene_get_tilt_rate(m.sim, &r), m, "sedem_scene_get_tilt_rate");
         return {r / kYearsPerKa};
+    }
+    if (n == "delta_sediment~supplied__area" || n == "delta_sediment~placed__area" || n == "delta_sediment~unplaced__area") {
+        sedem_area_balance b;
+        sedem_area_balance_init(&b);
+        check(sedem_scene_get_area_balance(m.sim, &b), m, "sedem_scene_get_area_balance");
+        return {n == "delta_sediment~supplied__area" ? b.supplied_m2 : n == "delta_sediment~placed__area" ? b.placed_m2 : b.unplaced_m2};
     }
     if (n == "sea_bottom_surface__elevation") return surface(m);
     if (n == "bedrock_surface__elevation") return bedrock(m);

@@ -133,12 +133,13 @@ static void test_variables_inputs_and_outputs(void **state) {
     OK(m.get_input_item_count(&m, &nin));
     OK(m.get_output_item_count(&m, &nout));
     assert_int_equal(nin, 2);
-    assert_int_equal(nout, 15); /* with the cumulative_strain effect */
+    assert_int_equal(nout, 18); /* with the cumulative_strain effect */
     char **names = malloc((size_t)nout * sizeof *names);
     for (int k = 0; k < nout; ++k) names[k] = malloc(BMI_MAX_VAR_NAME);
     OK(m.get_output_var_names(&m, names));
     assert_true(find_name(names, nout, "sea_bottom_surface__elevation"));
     assert_true(find_name(names, nout, "sediment_particle__cumulative_max_shear_strain"));
+    assert_true(find_name(names, nout, "delta_sediment~unplaced__area"));
     OK(m.get_input_var_names(&m, names));
     assert_true(find_name(names, nin, "sea_water_surface__elevation"));
 

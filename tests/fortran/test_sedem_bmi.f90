@@ -238,7 +238,7 @@ contains
     call ok(m, m%get_input_item_count(nin), 'get_input_item_count')
     call ok(m, m%get_output_item_count(nout), 'get_output_item_count')
     call check(nin == 2, '2 inputs')
-    call check(nout == 15, '15 outputs (with the cumulative_strain effect)')
+    call check(nout == 18, '18 outputs (with the cumulative_strain effect)')
     nullify(inputs, outputs, short_names)
     call ok(m, m%get_input_var_names(inputs), 'get_input_var_names')
     call ok(m, m%get_output_var_names(outputs), 'get_output_var_names')

@@ -144,6 +144,24 @@ def test_supply_set_through_bmi_changes_the_next_package(scene_file):
         assert abs(area - rate * 1000.0 * 10.0) < 2 * one_disc, areas
 
 
+def test_area_balance_outputs_add_up(scene_file):
+    """A host that overfills the basin (sea level held at 0: 140,000 m^2 below it) reads where
+    its supply went: supplied = placed + unplaced, to within the carry-over of one disc."""
+    b = BmiSedem()
+    b.initialize(scene_file)
+    b.set_value(SEA, np.array([0.0]))
+    b.set_value(SUPPLY, np.array([20.0]))            # m2/yr: 200,000 m2 a package
+    b.update()
+    b.update()
+    supplied, placed, unplaced = (value(b, "delta_sediment~" + q + "__area")[0]
+                                  for q in ("supplied", "placed", "unplaced"))
+    assert b.get_var_units("delta_sediment~unplaced__area") == "m2"
+    assert unplaced > 0.0 and placed < 140000.0
+    assert abs(supplied - placed - unplaced) < 2 * math.pi * 30.0 ** 2
+    assert supplied == pytest.approx(b.scene.area_balance.supplied_m2)
+    b.finalize()
+
+
 def test_profile_is_the_surface_profile_at_the_grid_nodes(bmi):
     assert (bmi.get_grid_type(0), bmi.get_grid_rank(0)) == ("uniform_rectilinear", 1)
     shape = np.empty(1, dtype=np.int32)

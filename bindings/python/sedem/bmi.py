@@ -63,6 +63,17 @@ _SCALAR_VARS = (
          "package has supply x package interval of disc area",
          "_get_supply", "_set_supply"),
 )
+# Where the supplied sediment went since the run began (sedem_area_balance): supplied = placed +
+# unplaced + the next package's carry-over.
+_BALANCE_VARS = (
+    _Var("delta_sediment~supplied__area", GRID_SCALAR, "m2", "float64", "out",
+         "disc (solid) area supplied since the run began, per metre of thickness", "_get_supplied"),
+    _Var("delta_sediment~placed__area", GRID_SCALAR, "m2", "float64", "out",
+         "disc area placed in the delta since the run began", "_get_placed"),
+    _Var("delta_sediment~unplaced__area", GRID_SCALAR, "m2", "float64", "out",
+         "disc area the packages could not place for want of accommodation below sea level (lost "
+         "to the run)", "_get_unplaced"),
+)
 # Basement motion from the host, listed only when the scene has a fault / a tilt.
 _FAULT_VARS = (
     _Var("bedrock_fault~normal__slip_rate", GRID_SCALAR, "m yr-1", "float64", "inout",
@@ -189,7 +200,7 @@ class BmiSedem(Bmi):
         self._x = x0 + spacing_m * np.arange(n, dtype=np.float64)
         self._has_strain = has_strain
         variables = (_SCALAR_VARS + (_FAULT_VARS if has_fault else ()) + (_TILT_VARS if has_tilt else ())
-                     + _PROFILE_VARS + _DISC_VARS + (_STRAIN_VARS if has_strain else ()))
+                     + _BALANCE_VARS + _PROFILE_VARS + _DISC_VARS + (_STRAIN_VARS if has_strain else ()))
         self._vars = {v.name: v for v in variables}
 
     def update(self):
@@ -402,6 +413,15 @@ class BmiSedem(Bmi):
 
     def _set_supply(self, value):
         self._scene.set_supply_rate(value * YEARS_PER_KA)
+
+    def _get_supplied(self):
+        return np.array([self._scene.area_balance.supplied_m2])
+
+    def _get_placed(self):
+        return np.array([self._scene.area_balance.placed_m2])
+
+    def _get_unplaced(self):
+        return np.array([self._scene.area_balance.unplaced_m2])
 
     def _get_slip(self):
         return np.array([self._scene.slip_rate / YEARS_PER_KA])
