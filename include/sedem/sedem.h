@@ -123,7 +123,7 @@ typedef enum sedem_effect {
 typedef struct sedem_options {
     size_t struct_size;        /* sizeof(sedem_options); set by sedem_options_init */
     uint32_t effects;          /* OR of sedem_effect; default SEDEM_EFFECT_VISCOUS_DAMPING */
-    int threads;               /* OpenMP threads for this simulator; 0 = OpenMP's default */
+    int threads;               /* OpenMP threads for this simulator, 0 to 1024; 0 = OpenMP's default */
     double domain_min[2];      /* domain box lower corner (m); discs leaving the box are removed */
     double domain_max[2];      /* domain box upper corner (m); default box is [-1e4,1e4]^2 */
     double gravity[2];         /* gravitational acceleration (m/s^2); default (0, -9.81) */

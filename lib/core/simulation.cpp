@@ -25,7 +25,8 @@ Simulation::Simulation(const SimulationOptions &o) : opt_(o) {
     if (!effect::valid(o.effects))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "effects: SEDEM_EFFECT_ROLLING_RESISTANCE needs SEDEM_EFFECT_ROTATION (a disc that "
              "cannot turn has nothing to resist rolling)");
-    if (o.threads < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "threads must be >= 0 (0 = OpenMP default), got ", o.threads);
+    if (o.threads < 0 || o.threads > kMaxThreads)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "threads must be in [0, ", kMaxThreads, "] (0 = OpenMP default), got ", o.threads);
     for (int d = 0; d < 2; ++d) {
         if (!finite(o.domain_min[d]) || !finite(o.domain_max[d]) || !(o.domain_max[d] > o.domain_min[d]))
             fail(SEDEM_ERR_INVALID_ARGUMENT, "domain box must be finite with max > min on each axis");

@@ -18,6 +18,10 @@
 
 namespace sedem {
 
+// The most threads a simulator takes: more than any shared-memory machine sedem runs on has, and
+// a larger request is a mistake (each thread holds a scratch slice).
+constexpr int kMaxThreads = 1024;
+
 struct SimulationOptions {
     std::uint32_t effects = effect::viscous_damping;
     int threads = 0;  // 0: OpenMP default

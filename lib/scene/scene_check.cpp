@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/simulation.hpp"  // kMaxThreads
 #include "physics/effects.hpp"
 
 namespace sedem::scene {
@@ -136,7 +137,8 @@ class Checker {
         if (s_.viscous_damping > 0 && !has_effect("viscous_damping"))
             return fail_at("viscous_damping", "is ", s_.viscous_damping,
                            " kg/s per m but the viscous_damping effect is not in 'effects'");
-        if (s_.threads < 0) return fail_at("threads", "must be >= 0 (0 = OpenMP's default; got ", s_.threads, ")");
+        if (s_.threads < 0 || s_.threads > kMaxThreads)
+            return fail_at("threads", "must be in [0, ", kMaxThreads, "] (0 = OpenMP's default; got ", s_.threads, ")");
         return false;
     }
 

@@ -22,7 +22,7 @@ expect 2 "Not a directory" -- run "$scene" --quiet --out "$work/afile"
 expect 2 "Not a directory" -- run "$scene" --quiet --out "$work/afile/below"
 expect 2 "not a regular file" -- run /dev/zero --quiet --out "$work/z"
 expect 2 "No such file" -- run "$work/missing.yaml" --quiet --out "$work/m"
-expect 3 "out of memory" -- run "$scene" --quiet --threads 2000000000 --out "$work/t"
+expect 2 "threads must be in \[0, 1024\]" -- run "$scene" --quiet --threads 2000000000 --out "$work/t"
 expect 2 "No such file\|cannot open" -- analyse "$work/missing.h5" --no-write
 # SIGTERM mid-run: stopped cleanly, exit 130.
 "$bin" run "$scene" --quiet --threads 1 --out "$work/term" > "$work/term.log" 2>&1 &

@@ -242,7 +242,7 @@ const Case cases[] = {
      "foreset_fractions", "0.2}", "analysis.foreset_fractions",
      "expected two fractions [low, high] of the front height, got the number 0.2"},
     {"threads_negative", "viscous_damping: 1e5", "viscous_damping: 1e5\nthreads: -2", "threads", "-2", "threads",
-     "must be >= 0 (0 = OpenMP's default; got -2)"},
+     "must be in [0, 1024] (0 = OpenMP's default; got -2)"},
     {"seed_negative", "viscous_damping: 1e5", "viscous_damping: 1e5\nseed: -1", "seed", "-1", "seed",
      "expected a non-negative integer, got the number -1"},
     // polylines
