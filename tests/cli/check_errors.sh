@@ -24,6 +24,11 @@ expect 2 "not a regular file" -- run /dev/zero --quiet --out "$work/z"
 expect 2 "No such file" -- run "$work/missing.yaml" --quiet --out "$work/m"
 expect 2 "threads must be in \[0, 1024\]" -- run "$scene" --quiet --threads 2000000000 --out "$work/t"
 expect 2 "No such file\|cannot open" -- analyse "$work/missing.h5" --no-write
+# `sedem check` validates without running: the demo passes, an edited one fails at its line.
+expect 0 "a valid scene" -- check "$scene"
+sed 's/^    friction: 0.3 .*/    friction: -1/' "$scene" > "$work/bad.yaml"
+grep -q "friction: -1" "$work/bad.yaml" || { echo "check_errors: could not edit the demo scene"; fail=1; }
+expect 2 "bad.yaml:[0-9]*:[0-9]*: materials\[0\].friction: must be >= 0" -- check "$work/bad.yaml"
 # SIGTERM mid-run: stopped cleanly, exit 130.
 "$bin" run "$scene" --quiet --threads 1 --out "$work/term" > "$work/term.log" 2>&1 &
 pid=$!

@@ -391,6 +391,10 @@ int main(int argc, char **argv) {
     run_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
     run_cmd->add_option("--threads", threads, "OpenMP threads (overrides the scene)");
 
+    auto *check_cmd = app.add_subcommand("check", "Validate a scene file without running it (every error, at its file:line:column)");
+    std::string check_path;
+    check_cmd->add_option("scene", check_path, "Scene file (docs/scene-format.md)")->required();
+
     auto *an_cmd = app.add_subcommand("analyse", "Measure the surface profile and delta front of every snapshot of a run file");
     std::string an_path, an_csv;
     bool an_no_write = false;
@@ -456,6 +460,16 @@ int main(int argc, char **argv) {
     biax_cmd->add_flag("--quiet", ba.quiet, "No progress lines");
     CLI11_PARSE(app, argc, argv);
 
+    if (*check_cmd)
+        return guarded([&] {
+            const sedem::scene::SceneSpec spec = sedem::scene::parse_scene_file(check_path);  // parsing validates
+            // What a run would build beyond the file's own checks (radii, schedule, materials).
+            sedem::delta::DeltaRun probe(spec);
+            std::printf("%s: a valid scene: %zu materials, %zu bodies, %.6g ka, a package every %.6g ka, dt %.6g s\n",
+                        check_path.c_str(), spec.materials.size(), spec.bodies.size(), spec.time.duration_ka,
+                        spec.supply.package_interval_ka, probe.simulation().time_step());
+            return 0;
+        });
     if (*an_cmd) return guarded([&] { return analyse_run(an_path, an_csv, !an_no_write, an_band_strain); });
     if (*cal_cmd) return guarded([&] { return *biax_cmd ? calibrate_biaxial(ba) : calibrate_repose(ra); });
 
