@@ -357,9 +357,18 @@ class Claim:
 
 
 def ens_mean(ensembles, exp, fn):
-    vals = [fn(r) for r in ensembles.get(exp, [])]
+    vals = [fn(r) for r in ensembles.get(reference(ensembles, exp), [])]
     vals = [v for v in vals if isinstance(v, float) and math.isfinite(v)]
     return float(np.mean(vals)) if vals else math.nan
+
+
+def reference(ensembles, exp):
+    """The ensemble that stands for experiment `exp` in another's claims: its own, or, when it has
+    no runs at this scale, the half-resolution one find_ensembles added under its scene name."""
+    if ensembles.get(exp):
+        return exp
+    half = EXPERIMENTS[exp][0]
+    return half if ensembles.get(half) else exp
 
 
 def seq_value(intervals):
@@ -544,6 +553,8 @@ def markdown(rows: list[Row], ensembles) -> str:
     label = lambda e: f"Exp {e}" if isinstance(e, int) else f"`{e}`"  # noqa: E731
     out.write("\nSeeds per ensemble: " + "; ".join(f"{label(e)}: {', '.join(map(str, s)) or 'none'}"
                                                    for e, s in sorted(seeds.items(), key=lambda kv: str(kv[0]))) + ".\n")
+    if reference(ensembles, 2) != 2:
+        out.write(f"Exp 2 has no runs at this scale: Exp 3's comparisons with it use `{reference(ensembles, 2)}`.\n")
     return out.getvalue()
 
 
@@ -573,6 +584,12 @@ def find_ensembles(root: str, sedem: str, which: int) -> tuple[dict[int, list[Ru
         scene_of[exp] = scenes[which]
     for name in RECORDS if which == 0 else ():
         ens[name] = finished_runs(root, name, sedem, quiet=True)
+    # Paper scale: Exp 3's claims compare it with Exp 2, which may have no paper-scale runs; the
+    # half-resolution ensemble then stands in (reported as such).
+    if which == 1 and not ens[2]:
+        half = finished_runs(root, EXPERIMENTS[2][0], sedem, quiet=True)
+        if half:
+            ens[EXPERIMENTS[2][0]] = half
     return ens, scene_of
 
 

@@ -105,3 +105,16 @@ def test_deposit_reach_is_an_area_quantile():
     assert fidelity.deposit_reach(run, 0.0, 0.99) == 98.0  # 99 of 100 equal discs lie at or before x = 98
     run.scene = {"supply": {"direction": -1}}
     assert fidelity.deposit_reach(run, 0.0, 0.99) == 1.0
+
+
+def test_exp2_reference_falls_back_to_half_resolution():
+    """At paper scale Exp 3's comparisons with Exp 2 use Exp 2's own runs when there are any, and
+    the half-resolution ensemble (kept under its scene name) otherwise."""
+    a, b = run_of([], {}), run_of([], {})
+    half = fidelity.EXPERIMENTS[2][0]
+    assert fidelity.reference({2: [], half: [a]}, 2) == half
+    assert fidelity.reference({2: [b], half: [a]}, 2) == 2
+    assert fidelity.reference({2: []}, 2) == 2
+    front = lambda r: 10.0 if r is a else 30.0  # noqa: E731
+    assert fidelity.ens_mean({2: [], half: [a]}, 2, front) == 10.0
+    assert fidelity.ens_mean({2: [b], half: [a]}, 2, front) == 30.0
