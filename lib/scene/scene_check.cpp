@@ -179,6 +179,15 @@ class Checker {
             need_non_negative(p + "shear_stiffness", b.shear_stiffness) ||
             need_non_negative(p + "max_gap_m", b.max_gap_m))
             return true;
+        // Pairs farther apart than the neighbour skin are not in the lists bonds are made from. The
+        // automatic skin is 0.2 mean diameters of the discs at the first build, at least 0.4 of the
+        // supply's smallest radius.
+        const bool automatic = !(s_.neighbour_skin_m > 0);
+        const double skin = automatic ? 0.4 * s_.supply.radius.min : s_.neighbour_skin_m;
+        if (b.max_gap_m > skin)
+            return fail_at(p + "max_gap_m", "is ", b.max_gap_m, " m, more than the neighbour skin (",
+                           automatic ? "automatic: at least 0.4 x supply.radius.min_m = " : "neighbour_skin_m = ", skin,
+                           " m); pairs that far apart are not in the lists bonds are made from");
         if (!has_effect("bonds"))
             return fail_at(p.substr(0, p.size() - 1), "bonds need the bonds effect, which is not in 'effects'");
         return false;

@@ -275,6 +275,11 @@ const Case cases[] = {
      "bond:", "{tensile", "materials[0].bond", "bonds need the bonds effect, which is not in 'effects'"},
     {"bond_strength_not_positive", "    friction: 0.3", "    friction: 0.3\n    bond: {tensile_strength: -1, shear_strength: 1e6}",
      "bond:", "-1", "materials[0].bond.tensile_strength", "must be > 0 (got -1)"},
+    {"bond_gap_beyond_the_skin", "    friction: 0.3",
+     "    friction: 0.3\n    bond: {tensile_strength: 1e6, shear_strength: 1e6, max_gap_m: 0.5}", "bond:", "0.5",
+     "materials[0].bond.max_gap_m",
+     "is 0.5 m, more than the neighbour skin (automatic: at least 0.4 x supply.radius.min_m = 0.4 m); pairs that far "
+     "apart are not in the lists bonds are made from"},
     {"lithification_without_threshold", "  output_ka: [100, 200]\n",
      "  output_ka: [100, 200]\nlithification:\n  bond: {tensile_strength: 1e6, shear_strength: 1e6}\n",
      "  bond: {tensile", "bond", "lithification", "needs age_ka > 0 or burial_depth_m > 0 (what makes a disc lithify)"},
