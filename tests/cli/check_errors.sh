@@ -24,6 +24,7 @@ expect 2 "not a regular file" -- run /dev/zero --quiet --out "$work/z"
 expect 2 "No such file" -- run "$work/missing.yaml" --quiet --out "$work/m"
 expect 2 "threads must be in \[0, 1024\]" -- run "$scene" --quiet --threads 2000000000 --out "$work/t"
 expect 2 "No such file\|cannot open" -- analyse "$work/missing.h5" --no-write
+expect 0 "^sedem [0-9]" -- --version
 # `sedem check` validates without running: the demo passes, an edited one fails at its line.
 expect 0 "a valid scene" -- check "$scene"
 sed 's/^    friction: 0.3 .*/    friction: -1/' "$scene" > "$work/bad.yaml"

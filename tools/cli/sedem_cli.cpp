@@ -379,6 +379,7 @@ int analyse_run(const std::string &path, std::string csv, bool write, double ban
 int main(int argc, char **argv) {
     CLI::App app{"sedem " + sedem::version_string() + ": discrete element models of Gilbert-type deltas"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "sedem " + sedem::version_string());
     app.footer("Exit codes: 0 done; 1 bad command line; 2 an error in the input or the environment (scene, files, "
                "paths); 3 out of memory; 4 internal error; 130 stopped by Ctrl-C or SIGTERM (every snapshot so far "
                "is written).");
