@@ -1037,25 +1037,7 @@ SEDEM_API sedem_status sedem_surface_profile(const sedem_sim *sim, size_t n, con
             require_named(fn, "x", x);
             require_named(fn, "z", z);
         }
-        const sedem::ParticleStore &p = sim->sim.particles();
-        const sedem::Segments &s = sim->sim.segments();
-        std::vector<double> xz(2 * p.size()), segs(4 * s.size());
-        for (std::size_t k = 0; k < p.size(); ++k) {
-            xz[2 * k] = p.x[k];
-            xz[2 * k + 1] = p.y[k];
-        }
-        for (std::size_t k = 0; k < s.size(); ++k) {
-            segs[4 * k] = s.ax[k]; segs[4 * k + 1] = s.ay[k];
-            segs[4 * k + 2] = s.bx[k]; segs[4 * k + 3] = s.by[k];
-        }
-        sedem::analysis::SurfaceInput in;
-        in.n_discs = p.size();
-        in.disc_xz = xz.data();
-        in.radii = p.radius.data();
-        in.n_segments = s.size();
-        in.segments = segs.data();
-        in.segment_radii = s.radius.data();
-        in_context(fn, [&] { sedem::analysis::surface_profile(in, n, x, z); });
+        in_context(fn, [&] { sedem::delta::surface_of(sim->sim, n, x, z); });
     });
 }
 

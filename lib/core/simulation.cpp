@@ -298,6 +298,13 @@ void Simulation::add_discs(std::size_t n, const double *xy, const double *radii,
     id_order_valid_ = false;
 }
 
+std::int64_t Simulation::row_of(std::uint64_t id) const {
+    const auto &order = id_order();
+    auto it = std::lower_bound(order.begin(), order.end(), id,
+                               [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
+    return it != order.end() && p_.id[*it] == id ? static_cast<std::int64_t>(*it) : -1;
+}
+
 const std::vector<std::uint32_t> &Simulation::id_order() const {
     if (!id_order_valid_) {
         id_order_.resize(p_.size());
@@ -809,12 +816,6 @@ void Simulation::refresh_bonds() {
         if (!bonds_.row_start.empty()) bonds_.index(p_.size(), p_.rotation);
         return;
     }
-    const auto &order = id_order();
-    auto row_of = [&](std::uint64_t id) -> std::int64_t {
-        auto it = std::lower_bound(order.begin(), order.end(), id,
-                                   [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
-        return it != order.end() && p_.id[*it] == id ? static_cast<std::int64_t>(*it) : -1;
-    };
     const std::size_t before = bonds_.size();
     std::vector<char> present(before);
     for (std::size_t k = 0; k < before; ++k) {
@@ -835,13 +836,8 @@ void Simulation::bond_forces(std::vector<double> &tension, std::vector<double> &
     tension.assign(bonds_.size(), 0.0);
     shear.assign(bonds_.size(), 0.0);
     if (bonds_.size() == 0) return;
-    const auto &order = id_order();
-    auto row_of = [&](std::uint64_t id) {
-        return *std::lower_bound(order.begin(), order.end(), id,
-                                 [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
-    };
     for (std::size_t k = 0; k < bonds_.size(); ++k) {
-        const std::uint32_t i = row_of(bonds_.id_a[k]), j = row_of(bonds_.id_b[k]);
+        const std::int64_t i = row_of(bonds_.id_a[k]), j = row_of(bonds_.id_b[k]);  // intact bonds' discs exist
         const double stretch = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]) - bonds_.rest[k];
         tension[k] = stretch > 0.0 ? bonds_.kn[k] * stretch : 0.0;
         shear[k] = bonds_.ks[k] * bonds_.us[k];
@@ -880,19 +876,17 @@ void Simulation::add_bonds_at(std::size_t n, const std::uint64_t *a, const std::
     check_bond_spec(spec);
     if (n == 0) return;
     settle_bonds();
-    const auto &order = id_order();
-    auto row_of = [&](std::size_t k, std::uint64_t id) {
-        auto it = std::lower_bound(order.begin(), order.end(), id,
-                                   [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
-        if (it == order.end() || p_.id[*it] != id) fail(SEDEM_ERR_UNKNOWN_ID, "bond ", k, ": unknown disc id ", id);
-        return static_cast<std::uint64_t>(*it);
+    auto known_row = [&](std::size_t k, std::uint64_t id) {
+        const std::int64_t r = row_of(id);
+        if (r < 0) fail(SEDEM_ERR_UNKNOWN_ID, "bond ", k, ": unknown disc id ", id);
+        return static_cast<std::uint64_t>(r);
     };
     std::vector<std::pair<std::uint64_t, std::uint64_t>> keys(n);
     std::vector<bond::Params> params(n);
     std::vector<double> rest(n);
     double kn = bonds_.kn_max, ks = bonds_.ks_max;
     for (std::size_t k = 0; k < n; ++k) {
-        const std::uint64_t ra = row_of(k, a[k]), rb = row_of(k, b[k]);
+        const std::uint64_t ra = known_row(k, a[k]), rb = known_row(k, b[k]);
         if (a[k] == b[k]) fail(SEDEM_ERR_INVALID_ARGUMENT, "bond ", k, ": disc ", a[k], " cannot bond to itself");
         keys[k] = {std::min(a[k], b[k]), std::max(a[k], b[k])};
         if (bonds_.find(keys[k].first, keys[k].second) < bonds_.size())
@@ -935,14 +929,8 @@ std::uint64_t Simulation::bond_touching(std::size_t n, const std::uint64_t *ids,
     if (n == 0 || p_.size() == 0) return 0;
     std::vector<std::uint64_t> listed(ids, ids + n);
     std::sort(listed.begin(), listed.end());
-    {
-        const auto &order = id_order();
-        for (std::uint64_t id : listed) {
-            auto it = std::lower_bound(order.begin(), order.end(), id,
-                                       [this](std::uint32_t row, std::uint64_t v) { return p_.id[row] < v; });
-            if (it == order.end() || p_.id[*it] != id) fail(SEDEM_ERR_UNKNOWN_ID, "bond_touching: unknown disc id ", id);
-        }
-    }
+    for (std::uint64_t id : listed)
+        if (row_of(id) < 0) fail(SEDEM_ERR_UNKNOWN_ID, "bond_touching: unknown disc id ", id);
     auto is_listed = [&](std::uint32_t row) { return std::binary_search(listed.begin(), listed.end(), p_.id[row]); };
     return bond_touching_where(is_listed, [&](std::uint32_t row) {
         return partner_material < 0 || p_.material[row] == partner_material || is_listed(row);

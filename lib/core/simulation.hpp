@@ -152,6 +152,8 @@ private:
     // tests/unit/test_neighbours.cpp drives the two ways of carrying contact history through a
     // rebuild directly, to check that they give the same lists.
     friend struct RebuildProbe;
+    // The row of disc `id`, or -1 (a binary search of id_order()).
+    std::int64_t row_of(std::uint64_t id) const;
     double mass_min() const;
     double stiffness_bound() const;  // the largest material_stiffness
     double material_stiffness(const Material &m, double mu_r) const;

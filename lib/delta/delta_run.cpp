@@ -362,23 +362,9 @@ void DeltaRun::bond_after_settle() {
     if (!lith.enabled || p.size() == 0) return;
     std::vector<double> depth;  // burial depth per row: the surface above the disc's centre
     if (lith.burial_depth_m > 0) {
-        const std::size_t n = p.size();
-        std::vector<double> xz(2 * n);
-        for (std::size_t i = 0; i < n; ++i) { xz[2 * i] = p.x[i]; xz[2 * i + 1] = p.y[i]; }
-        const Segments &sg = sim_->segments();
-        std::vector<double> segs;
-        for (std::size_t k = 0; k < sg.size(); ++k) segs.insert(segs.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
-        analysis::SurfaceInput in;
-        in.n_discs = n;
-        in.disc_xz = xz.data();
-        in.radii = p.radius.data();
-        in.n_segments = sg.size();
-        in.segments = segs.data();
-        in.segment_radii = sg.radius.data();
-        std::vector<double> surface(n);
-        analysis::surface_profile(in, n, p.x.data(), surface.data());
-        depth.resize(n);
-        for (std::size_t i = 0; i < n; ++i) depth[i] = surface[i] - p.y[i];
+        depth.resize(p.size());
+        surface_of(*sim_, p.size(), p.x.data(), depth.data());
+        for (std::size_t i = 0; i < p.size(); ++i) depth[i] -= p.y[i];
     }
     std::vector<char> fresh(p.size(), 0);
     bool any = false;
@@ -404,6 +390,28 @@ void DeltaRun::bond_after_settle() {
         [&](std::uint32_t row) { return std::binary_search(fresh_ids.begin(), fresh_ids.end(), p.id[row]); },
         [&](std::uint32_t row) { return p.id[row] < lithified_.size() && lithified_[p.id[row]] != 0; },
         lith.bond.max_gap_m, bond_params(lith.bond));
+}
+
+void surface_of(const Simulation &sim, std::size_t n, const double *x, double *z) {
+    const ParticleStore &p = sim.particles();
+    const Segments &s = sim.segments();
+    std::vector<double> xz(2 * p.size()), segs(4 * s.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        xz[2 * k] = p.x[k];
+        xz[2 * k + 1] = p.y[k];
+    }
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        segs[4 * k] = s.ax[k]; segs[4 * k + 1] = s.ay[k];
+        segs[4 * k + 2] = s.bx[k]; segs[4 * k + 3] = s.by[k];
+    }
+    analysis::SurfaceInput in;
+    in.n_discs = p.size();
+    in.disc_xz = xz.data();
+    in.radii = p.radius.data();
+    in.n_segments = s.size();
+    in.segments = segs.data();
+    in.segment_radii = s.radius.data();
+    analysis::surface_profile(in, n, x, z);
 }
 
 int DeltaRun::package_material(double t_ka) const {

@@ -177,6 +177,10 @@ private:
     std::vector<double> outputs_done_;
 };
 
+// The surface profile z(x) (analysis/surface.hpp) of a simulator's discs and segments now, at the
+// n positions x (m).
+void surface_of(const Simulation &sim, std::size_t n, const double *x, double *z);
+
 // The radius distribution a scene's supply names (validated).
 deposition::RadiusSampler radius_sampler(const scene::RadiusSpec &r);
 

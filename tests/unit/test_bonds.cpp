@@ -414,14 +414,12 @@ double unconfined_strength(double T) {
     const double v = 2e-4 * h * w0 / 24.0;  // strain rate 2e-4 per wave time over the sample's rows
     s.sim.set_body_motion(s.plate_body, 0.0, -v, 0.0, 0.0, 0.0);
     double peak = 0.0;
-    const double dt = s.sim.time_step();
     for (int k = 0; k < 4000; ++k) {
         s.sim.step(20);
         const double q = s.plate_force() / s.width();
         peak = std::max(peak, q);
         if (q < 0.5 * peak && s.sim.bond_breaks().size() > 20) break;  // past the peak: the sample has failed
     }
-    (void)dt;
     return peak;
 }
 }  // namespace
