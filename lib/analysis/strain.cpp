@@ -231,6 +231,37 @@ const StrainAccumulator::Finite *StrainAccumulator::find(std::uint64_t id) const
     return it == acc_.end() ? nullptr : &it->second;
 }
 
+StrainAccumulator::Arrays StrainAccumulator::arrays() const {
+    Arrays a;
+    a.ids = last_ids_;
+    a.xz = last_xz_;
+    for (std::uint64_t id : last_ids_) {
+        const Finite &e = acc_.at(id);
+        a.f.insert(a.f.end(), e.f.begin(), e.f.end());
+        a.increments.push_back(e.increments);
+        a.skipped.push_back(e.skipped);
+    }
+    return a;
+}
+
+void StrainAccumulator::assign(const Arrays &a) {
+    const std::size_t n = a.ids.size();
+    if (a.xz.size() != 2 * n || a.f.size() != 4 * n || a.increments.size() != n || a.skipped.size() != n)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "cumulative strain state: arrays of inconsistent lengths for ", n, " discs");
+    std::unordered_map<std::uint64_t, Finite> acc;
+    acc.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Finite e;
+        for (int c = 0; c < 4; ++c) e.f[c] = a.f[4 * i + c];
+        e.increments = a.increments[i];
+        e.skipped = a.skipped[i];
+        if (!acc.emplace(a.ids[i], e).second) fail(SEDEM_ERR_INVALID_ARGUMENT, "cumulative strain state: disc ", a.ids[i], " twice");
+    }
+    acc_ = std::move(acc);
+    last_ids_ = a.ids;
+    last_xz_ = a.xz;
+}
+
 void check_grid(const Grid &g) {
     if (!std::isfinite(g.x0) || !std::isfinite(g.z0))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "grid origin (x0, z0) must be finite, got (", g.x0, ", ", g.z0, ")");

@@ -73,6 +73,16 @@ public:
     const Finite *find(std::uint64_t id) const;  // nullptr: not in the last state
     std::size_t size() const { return acc_.size(); }
 
+    // The whole state as arrays, per disc of the last state in its order (f row-major, 4 per
+    // disc), and back (checkpoints store it). assign throws on arrays of inconsistent lengths.
+    struct Arrays {
+        std::vector<std::uint64_t> ids;
+        std::vector<double> xz, f;
+        std::vector<std::uint32_t> increments, skipped;
+    };
+    Arrays arrays() const;
+    void assign(const Arrays &a);
+
 private:
     std::unordered_map<std::uint64_t, Finite> acc_;
     std::vector<std::uint64_t> last_ids_;

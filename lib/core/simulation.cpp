@@ -13,6 +13,7 @@
 
 #include "boundaries/wall_contact.hpp"
 #include "core/error.hpp"
+#include "core/state_archive.hpp"
 
 namespace sedem {
 
@@ -1338,6 +1339,222 @@ Diagnostics Simulation::diagnostics() const {
     d.rebuilds = rebuilds_;
     d.memory_bytes = p_.memory_bytes() + pairs_.memory_bytes() + walls_.memory_bytes() + segments_.memory_bytes() + bonds_.memory_bytes();
     return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checkpoint and restart. Everything a step reads is stored as it is, the neighbour lists and
+// their block layout included: rebuilding them on load would sum forces in another order, and the
+// continued run would drift from the one that was saved. Only scratch is left out (per-thread
+// slices, zero between passes, sized again for the loading team) with what is derived from the
+// stored state (the contact table, the pass's body arrays, the id order).
+
+namespace {
+// Several arrays of one type under one group.
+template <class T>
+void arrays(StateArchive &a, const char *group, std::initializer_list<std::pair<const char *, std::vector<T> *>> l) {
+    for (const auto &[name, v] : l) a.array(std::string(group) + name, *v);
+}
+}  // namespace
+
+void Simulation::walk_options(StateArchive &a, SimulationOptions &o) {
+    a.value("options/effects", o.effects);
+    a.value("options/threads", o.threads);
+    for (int d = 0; d < 2; ++d) {
+        const std::string k = std::to_string(d);
+        a.value("options/domain_min_" + k, o.domain_min[d]);
+        a.value("options/domain_max_" + k, o.domain_max[d]);
+        a.value("options/gravity_" + k, o.gravity[d]);
+    }
+    a.value("options/viscous_damping", o.viscous_damping);
+    a.value("options/neighbour_skin", o.neighbour_skin);
+    a.value("options/time_step_safety", o.time_step_safety);
+    a.value("options/guard_interval_steps", o.guard_interval_steps);
+    a.value("options/guard_max_overlap_ratio", o.guard_max_overlap_ratio);
+    a.value("options/guard_max_speed", o.guard_max_speed);
+}
+
+void Simulation::walk_state(StateArchive &a) {
+    a.count("materials/count", materials_);
+    a.column("materials/density", materials_, [](Material &m) -> double & { return m.density; });
+    a.column("materials/normal_stiffness", materials_, [](Material &m) -> double & { return m.normal_stiffness; });
+    a.column("materials/shear_stiffness", materials_, [](Material &m) -> double & { return m.shear_stiffness; });
+    a.column("materials/friction", materials_, [](Material &m) -> double & { return m.friction; });
+    a.column("materials/normal_damping_ratio", materials_, [](Material &m) -> double & { return m.normal_damping_ratio; });
+    a.column("materials/rolling_friction", materials_, [](Material &m) -> double & { return m.rolling_friction; });
+    a.column("materials/rolling_damping_ratio", materials_, [](Material &m) -> double & { return m.rolling_damping_ratio; });
+
+    a.count("bodies/count", bodies_);
+    a.column("bodies/friction", bodies_, [](Body &b) -> double & { return b.friction; });
+    a.column("bodies/rolling_friction", bodies_, [](Body &b) -> double & { return b.rolling_friction; });
+    a.column("bodies/vx", bodies_, [](Body &b) -> double & { return b.vx; });
+    a.column("bodies/vy", bodies_, [](Body &b) -> double & { return b.vy; });
+    a.column("bodies/omega", bodies_, [](Body &b) -> double & { return b.omega; });
+    a.column("bodies/angle", bodies_, [](Body &b) -> double & { return b.angle; });
+    a.column("bodies/pivot_x", bodies_, [](Body &b) -> double & { return b.pivot_x; });
+    a.column("bodies/pivot_y", bodies_, [](Body &b) -> double & { return b.pivot_y; });
+    a.column("bodies/pivot_ref_x", bodies_, [](Body &b) -> double & { return b.pivot_ref_x; });
+    a.column("bodies/pivot_ref_y", bodies_, [](Body &b) -> double & { return b.pivot_ref_y; });
+
+    Segments &s = segments_;
+    arrays<double>(a, "segments/", {{"ax", &s.ax}, {"ay", &s.ay}, {"bx", &s.bx}, {"by", &s.by}, {"ref_ax", &s.ref_ax},
+                           {"ref_ay", &s.ref_ay}, {"ref_bx", &s.ref_bx}, {"ref_by", &s.ref_by}, {"radius", &s.radius},
+                           {"has_prev", &s.has_prev}, {"has_next", &s.has_next}, {"inv_len2", &s.inv_len2},
+                           {"inv_len", &s.inv_len}, {"ax_built", &s.ax_built}, {"ay_built", &s.ay_built},
+                           {"bx_built", &s.bx_built}, {"by_built", &s.by_built}});
+    a.array("segments/body", s.body);
+    a.array("segments/prev", s.prev);
+    a.array("segments/next", s.next);
+    a.array("segments/pred", s.pred);
+
+    ParticleStore &p = p_;
+    arrays<double>(a, "particles/", {{"x", &p.x}, {"y", &p.y}, {"vx", &p.vx}, {"vy", &p.vy}, {"fx", &p.fx}, {"fy", &p.fy},
+                           {"radius", &p.radius}, {"inv_mass", &p.inv_mass}, {"mass", &p.mass}, {"created", &p.created},
+                           {"x_built", &p.x_built}, {"y_built", &p.y_built}, {"angle", &p.angle}, {"omega", &p.omega},
+                           {"torque", &p.torque}, {"inv_inertia", &p.inv_inertia}, {"dissipated", &p.dissipated}});
+    a.array("particles/id", p.id);
+    a.array("particles/material", p.material);
+
+    PairList &q = pairs_;
+    arrays<std::uint32_t>(a, "pairs/", {{"block_start", &q.block_start}, {"i", &q.i}, {"j", &q.j}, {"start", &q.start},
+                           {"block_cross", &q.block_cross}, {"late_rows", &q.late_rows}, {"late_start", &q.late_start},
+                           {"late_pair", &q.late_pair}, {"block_late", &q.block_late}});
+    arrays<double>(a, "pairs/", {{"hist", &q.hist}, {"late_acc", &q.late_acc}, {"late_acc_t", &q.late_acc_t},
+                           {"cross_f", &q.cross_f}, {"cross_tj", &q.cross_tj}});
+    a.value("pairs/max_block_rows", q.max_block_rows);
+    a.value("pairs/history_size", q.history_size);
+    a.value("pairs/scratch_stride", q.scratch_stride);
+    a.value("pairs/scratch_acc", q.scratch_acc);
+
+    WallList &w = walls_;
+    a.array("walls/start", w.start);
+    a.array("walls/segment", w.segment);
+    a.array("walls/row", w.row);
+    a.array("walls/hist", w.hist);
+    a.array("walls/side", w.side);
+    a.value("walls/history_size", w.history_size);
+
+    BondStore &b = bonds_;
+    a.array("bonds/id_a", b.id_a);
+    a.array("bonds/id_b", b.id_b);
+    arrays<double>(a, "bonds/", {{"kn", &b.kn}, {"ks", &b.ks}, {"tensile", &b.tensile}, {"shear", &b.shear},
+                           {"rest", &b.rest}, {"us", &b.us}, {"created", &b.created}, {"f", &b.f}, {"fs", &b.fs}});
+    a.array("bonds/state", b.state);
+    arrays<std::uint32_t>(a, "bonds/", {{"row_a", &b.row_a}, {"row_b", &b.row_b}, {"row_start", &b.row_start},
+                           {"row_entry", &b.row_entry}, {"by_id", &b.by_id}});
+    a.value("bonds/kn_max", b.kn_max);
+    a.value("bonds/ks_max", b.ks_max);
+    a.value("bonds/released", bond_released_);
+    a.value("bonds/dropped", bonds_dropped_);
+    auto &br = bond_breaks_;
+    a.count("bond_breaks/count", br);
+    a.column("bond_breaks/a", br, [](BondBreak &e) -> std::uint64_t & { return e.a; });
+    a.column("bond_breaks/b", br, [](BondBreak &e) -> std::uint64_t & { return e.b; });
+    a.column("bond_breaks/time", br, [](BondBreak &e) -> double & { return e.time; });
+    a.column("bond_breaks/x", br, [](BondBreak &e) -> double & { return e.x; });
+    a.column("bond_breaks/y", br, [](BondBreak &e) -> double & { return e.y; });
+    a.column("bond_breaks/force", br, [](BondBreak &e) -> double & { return e.force; });
+    a.column("bond_breaks/energy", br, [](BondBreak &e) -> double & { return e.energy; });
+    a.column("bond_breaks/mode", br, [](BondBreak &e) -> std::uint8_t & { return e.mode; });
+
+    a.count("carried_history/pairs/count", hist_pairs_);
+    a.column("carried_history/pairs/a", hist_pairs_, [](PairHistory &e) -> std::uint64_t & { return e.a; });
+    a.column("carried_history/pairs/b", hist_pairs_, [](PairHistory &e) -> std::uint64_t & { return e.b; });
+    a.column("carried_history/pairs/h", hist_pairs_, [](PairHistory &e) -> ContactHistory & { return e.h; });
+    a.count("carried_history/walls/count", hist_walls_);
+    a.column("carried_history/walls/id", hist_walls_, [](WallHistory &e) -> std::uint64_t & { return e.id; });
+    a.column("carried_history/walls/segment", hist_walls_, [](WallHistory &e) -> std::uint32_t & { return e.seg; });
+    a.column("carried_history/walls/h", hist_walls_, [](WallHistory &e) -> ContactHistory & { return e.h; });
+    a.column("carried_history/walls/side", hist_walls_, [](WallHistory &e) -> std::int8_t & { return e.side; });
+
+    a.value("time/model_time_s", time_);
+    a.value("time/steps", steps_);
+    a.value("time/explicit_time_step_s", dt_explicit_);
+    a.value("lists/skin_m", skin_);
+    a.value("lists/valid", lists_valid_);
+    a.value("lists/forces_valid", forces_valid_);
+    a.value("counters/next_id", next_id_);
+    a.value("counters/lost", lost_);
+    a.value("counters/rebuilds", rebuilds_);
+    a.value("counters/blocks_taken_over", blocks_taken_over_);
+    a.value("counters/dissipated_removed", dissipated_removed_);
+    a.value("instability/cause", instability_.cause);
+    a.value("instability/step", instability_.step);
+    a.value("instability/disc_id", instability_.disc_id);
+    a.value("instability/other_id", instability_.other_id);
+    a.value("instability/restored_step", instability_.restored_step);
+    a.value("instability/time", instability_.time);
+    a.value("instability/value", instability_.value);
+    a.value("instability/limit", instability_.limit);
+}
+
+void Simulation::save_state(StateArchive &a) const {
+    SimulationOptions o = opt_;
+    walk_options(a, o);
+    const_cast<Simulation *>(this)->walk_state(a);  // the walk only reads while saving
+}
+
+std::unique_ptr<Simulation> Simulation::load_state(StateArchive &a, int threads) {
+    SimulationOptions o;
+    walk_options(a, o);
+    if (threads >= 0) o.threads = threads;
+    auto s = std::make_unique<Simulation>(o);
+    s->restore_state(a);
+    return s;
+}
+
+void Simulation::restore_state(StateArchive &a) {
+    SimulationOptions o;
+    walk_options(a, o);
+    if (o.effects != opt_.effects)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: the saved simulator has effects 0x", std::hex, o.effects,
+             ", this one 0x", opt_.effects);
+    const int threads = threads_;
+    walk_state(a);
+    auto bad = [](const char *what) { fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: inconsistent state (", what, ")"); };
+    const std::size_t n = p_.size();
+    const bool rot = (opt_.effects & effect::rotation) != 0, energy = (opt_.effects & effect::energy_tracking) != 0;
+    for (const auto *v : {&p_.y, &p_.vx, &p_.vy, &p_.fx, &p_.fy, &p_.radius, &p_.inv_mass, &p_.mass, &p_.created,
+                          &p_.x_built, &p_.y_built})
+        if (v->size() != n) bad("particle arrays of different lengths");
+    if (p_.id.size() != n || p_.material.size() != n) bad("particle arrays of different lengths");
+    for (const auto *v : {&p_.angle, &p_.omega, &p_.torque, &p_.inv_inertia})
+        if (v->size() != (rot ? n : 0)) bad("rotation arrays");
+    if (p_.dissipated.size() != (energy ? n : 0)) bad("energy arrays");
+    for (std::int32_t m : p_.material)
+        if (m < 0 || static_cast<std::size_t>(m) >= materials_.size()) bad("a disc's material");
+    const std::size_t ns = segments_.size();
+    for (std::int32_t bd : segments_.body)
+        if (bd < 0 || static_cast<std::size_t>(bd) >= bodies_.size()) bad("a segment's body");
+    if (segments_.body.size() != ns || segments_.pred.size() != ns) bad("segment arrays of different lengths");
+    if (pairs_.j.size() != pairs_.size() || pairs_.hist.size() != pairs_.size() * pairs_.history_size ||
+        pairs_.history_size != contact_history_size(opt_.effects))
+        bad("pair list");
+    if (walls_.hist.size() != walls_.size() * walls_.history_size || walls_.side.size() != walls_.size() ||
+        walls_.history_size != contact_history_size(opt_.effects))
+        bad("wall list");
+    const std::size_t nb = bonds_.size();
+    for (const auto *v : {&bonds_.kn, &bonds_.ks, &bonds_.tensile, &bonds_.shear, &bonds_.rest, &bonds_.us, &bonds_.created})
+        if (v->size() != nb) bad("bond arrays of different lengths");
+    if (bonds_.id_b.size() != nb || bonds_.state.size() != nb || bonds_.row_a.size() != nb || bonds_.row_b.size() != nb ||
+        bonds_.by_id.size() != nb)
+        bad("bond arrays of different lengths");
+    if (lists_valid_) {
+        for (std::size_t k = 0; k < nb; ++k)
+            if (bonds_.row_a[k] >= n || bonds_.row_b[k] >= n) bad("a bond's rows");
+        if (pairs_.start.size() != n + 1 || walls_.start.size() != n + 1) bad("list starts");
+        for (std::size_t k = 0; k < pairs_.size(); ++k)
+            if (pairs_.i[k] >= n || pairs_.j[k] >= n) bad("a pair's rows");
+        for (std::size_t k = 0; k < walls_.size(); ++k)
+            if (walls_.segment[k] >= ns || walls_.row[k] >= n) bad("a wall candidate");
+    }
+    threads_ = threads;
+    segments_.pose_cos.clear();
+    segments_.pose_sin.clear();
+    table_.rebuild(materials_);
+    pairs_.scratch.assign(pairs_.scratch_stride * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
+    bonds_.pending.assign((opt_.effects & effect::bonds) ? static_cast<std::size_t>(threads_) : 0, {});
+    in_guarded_run_ = false;
+    id_order_valid_ = false;
 }
 
 }  // namespace sedem

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@
 #include "physics/materials.hpp"
 
 namespace sedem {
+
+class StateArchive;
 
 // The most threads a simulator takes: more than any shared-memory machine sedem runs on has, and
 // a larger request is a mistake (each thread holds a scratch slice).
@@ -136,6 +139,17 @@ public:
 
     const Instability &instability() const { return instability_; }
 
+    // Checkpoint and restart (core/state_archive.hpp). save_state stores the options, materials,
+    // boundaries, discs, neighbour lists with their contact history, bonds and counters: a
+    // simulator restored from them continues bitwise as this one does, on any thread count (the
+    // results never depend on it). load_state builds one with the saved options (threads: the
+    // saved count, or `threads` if >= 0); restore_state loads into this simulator, whose effects
+    // must match (a delta run builds its simulator from its scene first). Bad or inconsistent
+    // archives throw SEDEM_ERR_INVALID_ARGUMENT and leave nothing half-loaded in a new simulator.
+    void save_state(StateArchive &a) const;
+    static std::unique_ptr<Simulation> load_state(StateArchive &a, int threads = -1);
+    void restore_state(StateArchive &a);
+
     // For stability tests only: step with a time step the limit check would refuse.
     void step_unchecked(std::uint64_t n, double dt);
 
@@ -171,6 +185,8 @@ private:
     bool check_state(double speed_ref, Instability &found, double &speed_max) const;
     double max_speed() const;
     void rebuild();
+    static void walk_options(StateArchive &a, SimulationOptions &o);
+    void walk_state(StateArchive &a);  // saves or loads (a.loading()) every stored member
     // Bonds: rows of their discs looked up again (bonds of discs no longer present dropped) and
     // each row's bonds listed; breaks found by the passes moved to bond_breaks_.
     void refresh_bonds();

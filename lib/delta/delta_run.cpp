@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "analysis/strain.hpp"
 #include "analysis/surface.hpp"
@@ -12,7 +13,9 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "deposition/packages.hpp"
+#include "io/state_file.hpp"
 #include "scene/scene_check.hpp"
+#include "scene/scene_yaml.hpp"
 #include <ctime>
 
 namespace sedem::delta {
@@ -624,6 +627,129 @@ io::SnapshotData DeltaRun::snapshot() const {
     return s;
 }
 
+void DeltaRun::walk(StateArchive &a) {
+    a.value("run/time_ka", t_ka_);
+    a.value("run/next_package", next_package_);
+    a.value("run/settling", settling_);
+    a.value("run/sea_level_held", sea_level_held_);
+    a.value("run/sea_level_held_m", sea_level_held_m_);
+    a.value("run/area_carried_m2", debt_);
+    a.value("run/area_supplied_m2", supplied_);
+    a.value("run/area_placed_m2", placed_);
+    a.value("run/area_unplaced_m2", unplaced_);
+    a.value("run/break_mark", break_mark_);
+    a.array("run/outputs_done_ka", outputs_done_);
+    a.array("run/last_package_ids", last_package_ids_);
+    {
+        std::string rng;
+        if (!a.loading()) {
+            std::ostringstream os;
+            os << rng_;
+            rng = os.str();
+        }
+        a.text("run/rng_state", rng);
+        if (a.loading()) {
+            std::istringstream is(rng);
+            is >> rng_;
+            if (!is) fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: run/rng_state is not a std::mt19937_64 state");
+        }
+    }
+    {
+        std::vector<std::uint8_t> lith(lithified_.begin(), lithified_.end());
+        a.array("run/lithified", lith);
+        if (a.loading()) lithified_.assign(lith.begin(), lith.end());
+    }
+    a.count("packages/count", packages_);
+    a.column("packages/index", packages_, [](PackageLog &e) -> int & { return e.index; });
+    a.column("packages/time_ka", packages_, [](PackageLog &e) -> double & { return e.time_ka; });
+    a.column("packages/sea_level_m", packages_, [](PackageLog &e) -> double & { return e.sea_level_m; });
+    a.column("packages/shoreline_x_m", packages_, [](PackageLog &e) -> double & { return e.shoreline_x_m; });
+    a.column("packages/area_target_m2", packages_, [](PackageLog &e) -> double & { return e.area_target_m2; });
+    a.column("packages/area_placed_m2", packages_, [](PackageLog &e) -> double & { return e.area_placed_m2; });
+    a.column("packages/discs", packages_, [](PackageLog &e) -> std::size_t & { return e.discs; });
+    a.column("packages/complete", packages_, [](PackageLog &e) -> bool & { return e.complete; });
+    a.column("packages/area_supplied_m2", packages_, [](PackageLog &e) -> double & { return e.area_supplied_m2; });
+    a.column("packages/area_unplaced_m2", packages_, [](PackageLog &e) -> double & { return e.area_unplaced_m2; });
+    a.count("records/count", records_);
+    a.column("records/deposition_time_ka", records_, [](DiscRecord &e) -> double & { return e.deposition_time_ka; });
+    a.column("records/package", records_, [](DiscRecord &e) -> std::int32_t & { return e.package; });
+    a.column("records/packet", records_, [](DiscRecord &e) -> std::int32_t & { return e.packet; });
+    a.column("records/depth_m", records_, [](DiscRecord &e) -> double & { return e.depth_m; });
+    a.column("records/shoreline_distance_m", records_, [](DiscRecord &e) -> double & { return e.shoreline_distance_m; });
+    {
+        // Strain references: one run of ids and centres each, concatenated.
+        std::vector<double> out_ka, xz;
+        std::vector<std::uint64_t> ids, start{0};
+        if (!a.loading())
+            for (const Reference &r : references_) {
+                out_ka.push_back(r.output_ka);
+                ids.insert(ids.end(), r.ids.begin(), r.ids.end());
+                xz.insert(xz.end(), r.xz.begin(), r.xz.end());
+                start.push_back(ids.size());
+            }
+        a.array("strain_references/output_ka", out_ka);
+        a.array("strain_references/start", start);
+        a.array("strain_references/ids", ids);
+        a.array("strain_references/xz", xz);
+        if (a.loading()) {
+            if (start.size() != out_ka.size() + 1 || start.front() != 0 || start.back() != ids.size() || xz.size() != 2 * ids.size())
+                fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: strain_references of inconsistent lengths");
+            references_.clear();
+            for (std::size_t k = 0; k < out_ka.size(); ++k) {
+                if (start[k] > start[k + 1]) fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: strain_references/start not ascending");
+                Reference r{out_ka[k], {ids.begin() + start[k], ids.begin() + start[k + 1]},
+                            {xz.begin() + 2 * start[k], xz.begin() + 2 * start[k + 1]}};
+                references_.push_back(std::move(r));
+            }
+        }
+    }
+    bool cumulative = cumulative_.has_value();
+    a.value("cumulative_strain/present", cumulative);
+    if (cumulative != cumulative_.has_value())
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint: cumulative strain ", cumulative ? "saved" : "not saved",
+             " but the scene's effects ", cumulative ? "do not track it" : "track it");
+    if (cumulative) {
+        analysis::StrainAccumulator::Arrays c;
+        if (!a.loading()) c = cumulative_->arrays();
+        a.array("cumulative_strain/ids", c.ids);
+        a.array("cumulative_strain/xz", c.xz);
+        a.array("cumulative_strain/f", c.f);
+        a.array("cumulative_strain/increments", c.increments);
+        a.array("cumulative_strain/skipped", c.skipped);
+        if (a.loading()) cumulative_->assign(c);
+    }
+}
+
+void DeltaRun::save_state(StateArchive &a) const {
+    // A rate a host set at the end of the run never acts, and a scene may not name one.
+    scene::SceneSpec now = spec_;
+    auto &pieces = now.fault.slip_rate;
+    pieces.erase(std::remove_if(pieces.begin() + (pieces.empty() ? 0 : 1), pieces.end(),
+                                [&](const scene::RatePiece &p) { return p.from_ka >= now.time.duration_ka - kEps; }),
+                 pieces.end());
+    std::string effective = scene::scene_to_yaml(now), source = spec_.source_text, path = spec_.source_path;
+    a.text("scene/effective", effective);
+    a.text("scene/source_text", source);
+    a.text("scene/source_path", path);
+    const_cast<DeltaRun *>(this)->walk(a);  // the walk only reads while saving
+    sim_->save_state(a);
+}
+
+std::unique_ptr<DeltaRun> DeltaRun::load_state(StateArchive &a, int threads) {
+    std::string effective, source, path;
+    a.text("scene/effective", effective);
+    a.text("scene/source_text", source);
+    a.text("scene/source_path", path);
+    scene::SceneSpec spec = scene::parse_scene_text(effective, "checkpoint /state/scene/effective");
+    spec.source_text = source;
+    spec.source_path = path;
+    if (threads >= 0) spec.threads = threads;
+    auto run = std::make_unique<DeltaRun>(spec);
+    run->walk(a);
+    run->sim_->restore_state(a);
+    return run;
+}
+
 io::RunMetadata DeltaRun::metadata(const std::string &library_version, const std::string &start_time_utc) const {
     io::RunMetadata m;
     m.scene_text = spec_.source_text;
@@ -637,26 +763,93 @@ io::RunMetadata DeltaRun::metadata(const std::string &library_version, const std
     return m;
 }
 
+std::string checkpoint_path(const std::string &out_dir) { return out_dir + "/checkpoint.h5"; }
+
+void save_checkpoint(const DeltaRun &run, const std::string &path, double checkpoint_every_ka) {
+    io::write_checkpoint(path, "scene", [&](StateArchive &a) {
+        run.save_state(a);
+        double every = checkpoint_every_ka;
+        a.value("control/checkpoint_every_ka", every);
+    });
+}
+
+std::unique_ptr<DeltaRun> load_checkpoint(const std::string &path, int threads, double *checkpoint_every_ka) {
+    std::unique_ptr<DeltaRun> run;
+    io::read_checkpoint(path, [&](StateArchive &a, const io::CheckpointHeader &h) {
+        if (h.kind != "scene")
+            fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint '", path, "' holds a ", h.kind, ", not a delta run (a scene)");
+        run = DeltaRun::load_state(a, threads);
+        double every = 0.0;
+        if (checkpoint_every_ka) {
+            a.value("control/checkpoint_every_ka", every);
+            *checkpoint_every_ka = every;
+        }
+    });
+    return run;
+}
+
+namespace {
+// The package loop of run_scene and resume_run, from the run's current time.
+void continue_run(DeltaRun &run, io::RunWriter &writer, const std::string &out_dir, const RunControl &ctl,
+                  const std::function<void(const DeltaRun &)> &progress, const std::function<bool()> &stop_requested,
+                  RunOutcome &outcome) {
+    const scene::SceneSpec &spec = run.spec();
+    const double interval = spec.supply.package_interval_ka, duration = spec.time.duration_ka;
+    auto write = [&](double) { writer.write(run.snapshot()); };
+    const double every = ctl.checkpoint_every_ka;
+    double next_checkpoint = every > 0 ? (std::floor(run.time_ka() / every + kEps) + 1) * every : INFINITY;
+    double t = run.time_ka();
+    while (t < duration - kEps) {
+        t = std::min(duration, t + interval);
+        run.run_until(t, write);
+        if (progress) progress(run);
+        const bool stop = t < duration - kEps && ((stop_requested && stop_requested()) || t >= ctl.until_ka - kEps);
+        if (stop) {
+            outcome.stopped = true;
+            writer.write(run.snapshot(), true);  // what it has, at the time it stopped
+        }
+        if (stop || t >= next_checkpoint - kEps) {
+            save_checkpoint(run, checkpoint_path(out_dir), every);
+            ++outcome.checkpoints;
+            while (next_checkpoint <= t + kEps) next_checkpoint += every;
+        }
+        if (stop) break;
+    }
+}
+}  // namespace
+
 std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,
                                     const std::function<void(const DeltaRun &)> &progress,
-                                    const std::function<bool()> &stop_requested) {
+                                    const std::function<bool()> &stop_requested, const RunControl &ctl,
+                                    RunOutcome *outcome) {
+    if (!(ctl.checkpoint_every_ka >= 0) || !std::isfinite(ctl.checkpoint_every_ka))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint interval (ka) must be finite and >= 0 (0: none), got ", ctl.checkpoint_every_ka);
     auto run = std::make_unique<DeltaRun>(spec);
     std::filesystem::create_directories(out_dir);
     char stamp[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     io::RunWriter writer(out_dir + "/run.h5", run->metadata(version_string(), stamp));
-    const double interval = spec.supply.package_interval_ka;
-    auto write = [&](double) { writer.write(run->snapshot()); };
-    double t = 0.0;
-    bool stopped = false;
-    while (t < spec.time.duration_ka - kEps) {
-        t = std::min(spec.time.duration_ka, t + interval);
-        run->run_until(t, write);
-        if (progress) progress(*run);
-        if (stop_requested && stop_requested()) { stopped = true; break; }
-    }
-    if (stopped) writer.write(run->snapshot());  // what it has, at the time it stopped
+    RunOutcome local;
+    continue_run(*run, writer, out_dir, ctl, progress, stop_requested, outcome ? *outcome : local);
+    writer.close();
+    return run;
+}
+
+std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
+                                     const std::function<void(const DeltaRun &)> &progress,
+                                     const std::function<bool()> &stop_requested, RunControl ctl, RunOutcome *outcome) {
+    double every = 0.0;
+    auto run = load_checkpoint(checkpoint_path(out_dir), threads, &every);
+    if (ctl.checkpoint_every_ka < 0) ctl.checkpoint_every_ka = every;
+    if (!std::isfinite(ctl.checkpoint_every_ka))
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint interval (ka) must be finite and >= 0 (0: none), got ", ctl.checkpoint_every_ka);
+    io::RunWriter writer(out_dir + "/run.h5", run->time_ka());
+    RunOutcome local;
+    RunOutcome &o = outcome ? *outcome : local;
+    o.snapshots_dropped = writer.snapshots_dropped();
+    o.resumed_from_ka = run->time_ka();
+    continue_run(*run, writer, out_dir, ctl, progress, stop_requested, o);
     writer.close();
     return run;
 }

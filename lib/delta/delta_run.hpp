@@ -12,6 +12,7 @@
 //      slip-rate changes and output times on the way.
 // Boundary motion reaches the deposits only through contacts.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -24,6 +25,7 @@
 #include "analysis/front.hpp"
 #include "analysis/strain.hpp"
 #include "core/simulation.hpp"
+#include "core/state_archive.hpp"
 #include "deposition/planner.hpp"
 #include "io/run_output.hpp"
 #include "scene/scene_spec.hpp"
@@ -115,6 +117,14 @@ public:
     };
     const std::vector<DiscRecord> &records() const { return records_; }
 
+    // Checkpoint and restart (core/state_archive.hpp, io/state_file.hpp): the scene as it stands
+    // now (host changes included) beside the text it was read from, the schedule, the per-disc
+    // records, the strain references, the random generator and the simulator. A run loaded from
+    // them continues bitwise as this one does, on any thread count. load_state: the saved scene's
+    // thread count, or `threads` if >= 0.
+    void save_state(StateArchive &a) const;
+    static std::unique_ptr<DeltaRun> load_state(StateArchive &a, int threads = -1);
+
     io::SnapshotData snapshot() const;
     io::RunMetadata metadata(const std::string &library_version, const std::string &start_time_utc) const;
 
@@ -130,6 +140,7 @@ public:
     double profile_spacing_m() const { return analysis_.profile_spacing_m; }
 
 private:
+    void walk(StateArchive &a);  // the run's own state (not the scene, not the simulator)
     void place_package(int k);
     // The bonds effect, at the end of a package's settle pause: a cohesive package bonds to the
     // discs of its material it touches; lithification bonds the discs that came of age.
@@ -184,10 +195,42 @@ void surface_of(const Simulation &sim, std::size_t n, const double *x, double *z
 // The radius distribution a scene's supply names (validated).
 deposition::RadiusSampler radius_sampler(const scene::RadiusSpec &r);
 
-// Convenience: run a whole scene, writing <out_dir>/run.h5 (+ .xdmf); progress(t_ka) is called
-// after every package. Returns the run.
+// How run_scene and resume_run go about a run.
+struct RunControl {
+    // > 0: write <out_dir>/checkpoint.h5 at the first package boundary at or after every multiple
+    // of this (ka); 0: only when stopping. resume_run: < 0 keeps the interval the checkpoint was
+    // written with.
+    double checkpoint_every_ka = 0.0;
+    // Stop at the first package boundary at or after this time (ka) as if asked to.
+    double until_ka = INFINITY;
+};
+struct RunOutcome {
+    bool stopped = false;           // stopped (asked, or until_ka) before the duration
+    std::size_t checkpoints = 0;    // checkpoint files written
+    double resumed_from_ka = 0.0;   // resume_run: the checkpoint's time
+    std::size_t snapshots_dropped = 0;  // resume_run: snapshots of the run file after it, removed
+};
+
+// Run a whole scene, writing <out_dir>/run.h5 (+ .xdmf); progress(run) is called after every
+// package, stop_requested() after it too. A run that stops before its duration writes its state
+// as a snapshot marked interrupted and a checkpoint (<out_dir>/checkpoint.h5), so that resume_run
+// can continue it.
 std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,
                                     const std::function<void(const DeltaRun &)> &progress = {},
-                                    const std::function<bool()> &stop_requested = {});
+                                    const std::function<bool()> &stop_requested = {}, const RunControl &control = {},
+                                    RunOutcome *outcome = nullptr);
+// Continue the run in out_dir from its checkpoint: its run file keeps the snapshots up to the
+// checkpoint's time and gains the rest, bitwise as if the run had not stopped. threads: the
+// scene's (-1) or this count.
+std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
+                                     const std::function<void(const DeltaRun &)> &progress = {},
+                                     const std::function<bool()> &stop_requested = {},
+                                     RunControl control = {-1.0, INFINITY}, RunOutcome *outcome = nullptr);
+
+// The checkpoint of a run directory, and a delta run saved to and loaded from a checkpoint file
+// (kind "scene"; control/checkpoint_every_ka records the interval run_scene used).
+std::string checkpoint_path(const std::string &out_dir);
+void save_checkpoint(const DeltaRun &run, const std::string &path, double checkpoint_every_ka = 0.0);
+std::unique_ptr<DeltaRun> load_checkpoint(const std::string &path, int threads = -1, double *checkpoint_every_ka = nullptr);
 
 }  // namespace sedem::delta

@@ -102,19 +102,25 @@ struct SnapshotData {
 class RunWriter {
 public:
     RunWriter(const std::string &h5_path, const RunMetadata &meta);
+    // Continues an existing run file (a restarted run): keeps its snapshots up to resume_at_ka
+    // and drops the later ones and any marked interrupted (written when a run was stopped), which
+    // must come after those kept. The next write() appends after the last one kept.
+    RunWriter(const std::string &h5_path, double resume_at_ka);
     RunWriter(const RunWriter &) = delete;
     RunWriter &operator=(const RunWriter &) = delete;
     ~RunWriter();  // closes the file if close() was not called (never throws)
 
     // Validates s (all per-disc arrays the same length, segments 4 values each, one body index
-    // per segment, times finite and not decreasing) before writing anything.
-    void write(const SnapshotData &s);
+    // per segment, times finite and not decreasing) before writing anything. interrupted marks
+    // the state of a run stopped between output times (attribute `interrupted` = 1).
+    void write(const SnapshotData &s, bool interrupted = false);
     // Closes the file; further write() calls throw. Idempotent.
     void close();
 
     const std::string &h5_path() const { return h5_path_; }
     const std::string &xdmf_path() const { return xdmf_path_; }
     std::size_t snapshot_count() const { return snapshots_.size(); }
+    std::size_t snapshots_dropped() const { return dropped_; }  // by the resuming constructor
 
 private:
     struct Entry {
@@ -128,6 +134,7 @@ private:
     std::string h5_path_, xdmf_path_;
     std::int64_t file_ = -1;  // hid_t
     std::vector<Entry> snapshots_;
+    std::size_t dropped_ = 0;
 };
 
 // Path of the XDMF file written beside an HDF5 run file: the same path with its extension
