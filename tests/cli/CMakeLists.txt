@@ -8,3 +8,8 @@ add_test(NAME cli_errors
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_errors.sh $<TARGET_FILE:sedem_cli> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/errors_check)
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "check_errors: passed")
+# A run stopped (--until, Ctrl-C) and resumed in a new process ends bitwise as one that never stopped.
+add_test(NAME cli_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.sh $<TARGET_FILE:sedem_cli> $<TARGET_FILE:compare_runs>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_check)
+set_tests_properties(cli_resume PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "check_resume: passed")

@@ -9,6 +9,9 @@ gtest_discover_tests(sedem_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 # Cross-language checks on one small run file written by lib/io: tools/plot_delta.py (pytest,
 # in the project's .venv or any Python with numpy, matplotlib, h5py and pytest) and, when
 # ParaView's pvpython is installed, every ParaView XDMF reader.
+add_executable(compare_runs compare_runs.cpp)
+target_link_libraries(compare_runs PRIVATE sedem_io)
+
 add_executable(write_sample_run write_sample_run.cpp)
 target_link_libraries(write_sample_run PRIVATE sedem_io)
 set(SEDEM_IO_SAMPLE ${CMAKE_CURRENT_BINARY_DIR}/sample_run.h5)

@@ -1,7 +1,9 @@
 // The `sedem` command: run a delta scene and write its HDF5 output, or calibrate a scene's
 // material.
 //
-//   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N]   (no scene: the built-in demo)
+//   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
+//                                                                 (no scene: the built-in demo)
+//   sedem resume DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
 //   sedem analyse RUN.h5 [--csv FILE] [--no-write]
 //   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rolling-mu MU_R] [--rotation|--no-rotation]
 //                          [--seed S] [--threads T] [--per-pour N] [--damping-ratio Z]
@@ -11,8 +13,9 @@
 //                           [--time-step-safety F] [--max-strain E] [--csv FILE] [--quiet]
 //
 // run: a progress line shows geological time, percent, discs, steps per second and the time left;
-// --quiet prints a log line per output time instead. Ctrl-C stops after the current package and
-// writes what the run has.
+// --quiet prints a log line per output time instead. Ctrl-C (or SIGTERM, or --until) stops after
+// the current package, writes what the run has and a checkpoint; `sedem resume DIR` continues it,
+// the run file ending as if the run had never stopped.
 // analyse: measures the surface profile and the delta front (shoreline, brink, toe, foreset dip)
 // of every snapshot of a run file with the settings of the scene stored in it, writes them into the
 // file (replacing earlier ones), prints a table with the brink-trajectory class of each interval
@@ -44,6 +47,7 @@
 #include "delta/delta_run.hpp"
 #include "delta/biaxial.hpp"
 #include "delta/repose.hpp"
+#include "io/state_file.hpp"
 #include "scene/scene_yaml.hpp"
 
 namespace {
@@ -391,6 +395,22 @@ int main(int argc, char **argv) {
     run_cmd->add_option("--out", out_dir, "Output directory (run.h5, run.xdmf)")->capture_default_str();
     run_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
     run_cmd->add_option("--threads", threads, "OpenMP threads (overrides the scene)");
+    double checkpoint_every = 0.0, until_ka = INFINITY;
+    run_cmd->add_option("--checkpoint-every", checkpoint_every,
+                        "Write DIR/checkpoint.h5 every KA of geological time (at package boundaries; 0: only when stopped)")
+        ->check(CLI::NonNegativeNumber);
+    run_cmd->add_option("--until", until_ka, "Stop at this geological time (ka), with a checkpoint to resume from")
+        ->check(CLI::NonNegativeNumber);
+
+    auto *resume_cmd = app.add_subcommand("resume", "Continue a stopped run from DIR/checkpoint.h5, appending to DIR/run.h5");
+    std::string resume_dir;
+    resume_cmd->add_option("dir", resume_dir, "The run's output directory")->required();
+    resume_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
+    resume_cmd->add_option("--threads", threads, "OpenMP threads (default: the scene's)");
+    auto *resume_every = resume_cmd->add_option("--checkpoint-every", checkpoint_every,
+                                                "Checkpoint interval (ka; default: the one the run was started with)")
+                             ->check(CLI::NonNegativeNumber);
+    resume_cmd->add_option("--until", until_ka, "Stop again at this geological time (ka)")->check(CLI::NonNegativeNumber);
 
     auto *check_cmd = app.add_subcommand("check", "Validate a scene file without running it (every error, at its file:line:column)");
     std::string check_path;
@@ -475,23 +495,43 @@ int main(int argc, char **argv) {
     if (*cal_cmd) return guarded([&] { return *biax_cmd ? calibrate_biaxial(ba) : calibrate_repose(ra); });
 
     return guarded([&] {
-        sedem::scene::SceneSpec spec =
-            scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(scene_path);
-        if (threads >= 0) spec.threads = threads;
+        const bool resuming = static_cast<bool>(*resume_cmd);
+        if (resuming) out_dir = resume_dir;
+        sedem::scene::SceneSpec spec;
+        double start_ka = 0.0;
+        if (!resuming) {
+            spec = scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(scene_path);
+            if (threads >= 0) spec.threads = threads;
+        } else {
+            const sedem::io::CheckpointHeader h = sedem::io::read_checkpoint_header(sedem::delta::checkpoint_path(out_dir));
+            if (h.kind != "scene")
+                sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, sedem::delta::checkpoint_path(out_dir), " holds a ", h.kind,
+                            ", not a delta run");
+        }
         std::signal(SIGINT, on_sigint);
         std::signal(SIGTERM, on_sigint);
         const bool bar = !quiet && isatty(STDERR_FILENO);
         const auto t0 = std::chrono::steady_clock::now();
-        const double duration = spec.time.duration_ka;
-        std::fprintf(stderr, "sedem %s: %s, %.0f ka, output in %s/run.h5\n", sedem::version_string().c_str(),
-                     scene_path.empty() ? "built-in demo" : scene_path.c_str(), duration, out_dir.c_str());
+        double duration = spec.time.duration_ka;
+        if (!resuming)
+            std::fprintf(stderr, "sedem %s: %s, %.0f ka, output in %s/run.h5\n", sedem::version_string().c_str(),
+                         scene_path.empty() ? "built-in demo" : scene_path.c_str(), duration, out_dir.c_str());
         double next_log = 0.0, last_el = 0.0;
-        std::uint64_t last_steps = 0, last_rebuilds = 0;
+        std::uint64_t first_steps = 0, last_steps = 0, last_rebuilds = 0;
+        bool first = true;
         auto progress = [&](const sedem::delta::DeltaRun &r) {
+            if (first) {  // a resumed run counts its rate and time left from where it started again
+                first = false;
+                duration = r.spec().time.duration_ka;
+                first_steps = last_steps = r.simulation().step_count();
+                last_rebuilds = r.simulation().rebuild_count();
+                next_log = std::ceil((r.time_ka() - 1e-9) / (duration / 10)) * (duration / 10);
+            }
             const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double frac = r.time_ka() / duration;
-            const double sps = el > 0 ? r.simulation().step_count() / el : 0.0;
-            const double eta = frac > 0 ? el * (1 - frac) / frac : -1;
+            const double done = (r.time_ka() - start_ka) / (duration - start_ka);
+            const double sps = el > 0 ? static_cast<double>(r.simulation().step_count() - first_steps) / el : 0.0;
+            const double eta = done > 0 ? el * (1 - done) / done : -1;
             if (bar) {
                 const int w = 30, filled = static_cast<int>(frac * w);
                 std::fprintf(stderr, "\r[%.*s%*s] %6.1f ka %5.1f%%  %6zu discs  %8.0f steps/s  ETA %s ",
@@ -515,13 +555,37 @@ int main(int argc, char **argv) {
                 next_log += duration / 10;
             }
         };
-        auto run = sedem::delta::run_scene(spec, out_dir, progress, [] { return g_stop.load(); });
+        sedem::delta::RunControl ctl;
+        ctl.checkpoint_every_ka = checkpoint_every;
+        ctl.until_ka = until_ka;
+        sedem::delta::RunOutcome outcome;
+        auto stop = [] { return g_stop.load(); };
+        std::unique_ptr<sedem::delta::DeltaRun> run;
+        if (resuming) {
+            if (!*resume_every) ctl.checkpoint_every_ka = -1.0;  // as the run was started
+            // The checkpoint's time, for the progress line, before the run goes on.
+            {
+                auto probe = sedem::delta::load_checkpoint(sedem::delta::checkpoint_path(out_dir), threads);
+                start_ka = probe->time_ka();
+                duration = probe->spec().time.duration_ka;
+                std::fprintf(stderr, "sedem %s: resuming %s at %.1f ka of %.0f ka\n", sedem::version_string().c_str(),
+                             out_dir.c_str(), start_ka, duration);
+            }
+            run = sedem::delta::resume_run(out_dir, threads, progress, stop, ctl, &outcome);
+            if (outcome.snapshots_dropped > 0)
+                std::fprintf(stderr, "removed %zu snapshot(s) of %s/run.h5 written after the checkpoint (the interrupted "
+                                     "state)\n", outcome.snapshots_dropped, out_dir.c_str());
+        } else {
+            run = sedem::delta::run_scene(spec, out_dir, progress, stop, ctl, &outcome);
+        }
         if (bar) std::fprintf(stderr, "\n");
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::fprintf(stderr, "%s at %.1f ka: %zu discs (%llu left the domain), %llu steps, wall time %s\n",
-                     g_stop ? "stopped" : "done", run->time_ka(), run->simulation().disc_count(),
+                     outcome.stopped ? "stopped" : "done", run->time_ka(), run->simulation().disc_count(),
                      static_cast<unsigned long long>(run->simulation().lost_count()),
                      static_cast<unsigned long long>(run->simulation().step_count()), hms(el).c_str());
+        if (outcome.stopped)
+            std::fprintf(stderr, "checkpoint written: continue with `sedem resume %s`\n", out_dir.c_str());
         const std::uint64_t nreb = run->simulation().rebuild_count();
         std::fprintf(stderr, "neighbour lists rebuilt %llu times (every %.0f steps on average)\n",
                      static_cast<unsigned long long>(nreb),
