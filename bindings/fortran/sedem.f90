@@ -275,6 +275,7 @@ module sedem
   public :: sedem_step, sedem_advance, sedem_get_time, sedem_get_step_count
   public :: sedem_diagnostics_init, sedem_get_diagnostics, sedem_package_init, sedem_add_package
   public :: sedem_create_from_scene_file, sedem_create_from_scene_text, sedem_scene_run_until
+  public :: sedem_save, sedem_load
   public :: sedem_scene_get_time, sedem_scene_get_sea_level, sedem_scene_get_deposition_times
   public :: sedem_scene_get_disc_records, sedem_scene_get_duration, sedem_scene_get_package_interval
   public :: sedem_scene_get_profile_spacing
@@ -908,6 +909,19 @@ module sedem
       type(c_ptr), value, intent(in) :: s
       integer(c_size_t) :: n
     end function
+    ! Checkpoint and restart: the whole state to an HDF5 file and back (sedem.h).
+    function sedem_save(sim, path) bind(C, name="sedem_save") result(status)
+      import :: c_ptr, c_int, c_char
+      type(c_ptr), value :: sim
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int) :: status
+    end function
+    function sedem_load(path, sim) bind(C, name="sedem_load") result(status)
+      import :: c_ptr, c_int, c_char
+      character(kind=c_char), intent(in) :: path(*)
+      type(c_ptr), intent(out) :: sim
+      integer(c_int) :: status
+    end function
   end interface
 
   ! ---- Fortran layer ---------------------------------------------------------------------------
@@ -929,6 +943,8 @@ module sedem
     procedure :: create => sim_create
     procedure :: from_scene_file => sim_from_scene_file
     procedure :: from_scene_text => sim_from_scene_text
+    procedure :: load => sim_load
+    procedure :: save => sim_save
     procedure :: destroy => sim_destroy
     procedure :: is_created => sim_is_created
     procedure :: last_error => sim_last_error
@@ -1142,6 +1158,27 @@ contains
       return
     end if
     st = sedem_create_from_scene_file(c_string(path), this%handle)
+  end function
+
+  !> Load a simulator (or a scene simulator) from a checkpoint written by save (sedem_load).
+  function sim_load(this, path) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    character(len=*), intent(in) :: path
+    integer(c_int) :: st
+    call sim_reset(this)
+    if (c_associated(this%handle)) then
+      st = sim_refuse_second(this, 'load')
+      return
+    end if
+    st = sedem_load(c_string(path), this%handle)
+  end function
+
+  !> Write the whole state to an HDF5 checkpoint (sedem_save); load continues it bitwise.
+  function sim_save(this, path) result(st)
+    class(sedem_simulation), intent(inout) :: this
+    character(len=*), intent(in) :: path
+    integer(c_int) :: st
+    st = sedem_save(this%handle, c_string(path))
   end function
 
   !> Create a scene simulator from scene text; name (default "<text>") stands for the file in

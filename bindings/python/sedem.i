@@ -145,6 +145,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_handle_call(sedem_scene_set_supply_rate)
 %sedem_handle_call(sedem_scene_get_supply_rate)
 %sedem_handle_call(sedem_scene_get_area_balance)
+%sedem_handle_call(sedem_save)
 %sedem_handle_call(sedem_scene_set_slip_rate)
 %sedem_handle_call(sedem_scene_get_slip_rate)
 %sedem_handle_call(sedem_scene_set_tilt_rate)

@@ -944,6 +944,24 @@ SEDEM_API sedem_status sedem_calibrate_biaxial(const sedem_material *material, c
                                                sedem_biaxial_test *tests, size_t length, size_t *needed,
                                                sedem_biaxial_result *result);
 
+/* ---------------------------------------------------------------------------------------------
+ * Checkpoint and restart (layout: docs/output-format.md, "Checkpoint files")
+ *
+ * sedem_save writes the whole state of a simulator to an HDF5 file: options, materials, bodies
+ * and their motion, discs with their contact history, neighbour lists, bonds and their breaks,
+ * counters and time; for a scene simulator also the scene as it stands (host changes included),
+ * its schedule, the per-disc records, strain references and the random generator. A simulator
+ * loaded by sedem_load continues bitwise as the saved one would, on any thread count (results
+ * never depend on it), with the same library build. Saving does not change the simulator; the file
+ * is written under path + ".tmp" and renamed, so a failed save leaves an earlier file at path as it
+ * was. sedem_load makes a new handle (a scene simulator if a scene was saved) with the saved
+ * thread count. A missing, truncated, damaged (every dataset has a checksum) or foreign file, or
+ * one of another checkpoint version, is SEDEM_ERR_INVALID_ARGUMENT with a message naming the file
+ * (in sedem_last_error(NULL) for sedem_load); *sim is then NULL.
+ * ------------------------------------------------------------------------------------------- */
+SEDEM_API sedem_status sedem_save(const sedem_sim *sim, const char *path);
+SEDEM_API sedem_status sedem_load(const char *path, sedem_sim **sim);
+
 #ifdef __cplusplus
 }
 #endif

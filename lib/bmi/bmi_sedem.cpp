@@ -339,10 +339,21 @@ int call(Bmi *self, const char *fn, const std::function<void()> &f) {
     return BMI_FAILURE;
 }
 
+// Whether path starts with the HDF5 signature (a checkpoint rather than a YAML scene).
+bool is_hdf5_file(const char *path) {
+    static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    unsigned char head[8] = {0};
+    std::FILE *f = std::fopen(path, "rb");
+    if (!f) return false;
+    const std::size_t got = std::fread(head, 1, sizeof head, f);
+    std::fclose(f);
+    return got == sizeof head && std::memcmp(head, signature, sizeof head) == 0;
+}
+
 // ---- IRF -------------------------------------------------------------------------------------
 int bmi_initialize(Bmi *self, const char *config_file) {
     return call(self, "initialize", [&] {
-        if (!config_file) throw Failure("config_file is NULL (expected the path of a scene file)");
+        if (!config_file) throw Failure("config_file is NULL (expected the path of a scene file or a checkpoint)");
         if (!data_of(self)) self->data = new Data();
         Data *d = data_of(self);
         if (d->m.sim) {
@@ -350,16 +361,27 @@ int bmi_initialize(Bmi *self, const char *config_file) {
             d->m = Model{};
         }
         Model m;
-        if (sedem_create_from_scene_file(config_file, &m.sim) != SEDEM_OK) failf("%s", sedem_last_error(nullptr));
+        // A checkpoint (sedem_save of the component's simulator) continues a run; anything else
+        // is read as a scene file.
+        const bool checkpoint = is_hdf5_file(config_file);
+        if (checkpoint) {
+            if (sedem_load(config_file, &m.sim) != SEDEM_OK) failf("%s", sedem_last_error(nullptr));
+        } else if (sedem_create_from_scene_file(config_file, &m.sim) != SEDEM_OK) {
+            failf("%s", sedem_last_error(nullptr));
+        }
         try {
             double spacing = 0;
+            if (checkpoint && sedem_scene_get_duration(m.sim, &m.duration_ka) != SEDEM_OK)
+                failf("%s: a checkpoint of a simulator, not of a scene: the BMI component runs scenes", config_file);
             check(sedem_scene_get_duration(m.sim, &m.duration_ka), m, "sedem_scene_get_duration");
             check(sedem_scene_get_package_interval(m.sim, &m.interval_ka), m, "sedem_scene_get_package_interval");
             check(sedem_scene_get_profile_spacing(m.sim, &spacing), m, "sedem_scene_get_profile_spacing");
             if (!(m.interval_ka > 0 && m.duration_ka >= m.interval_ka && spacing > 0))
                 failf("%s: unexpected schedule: duration %g ka, package interval %g ka, profile spacing %g m",
                       config_file, m.duration_ka, m.interval_ka, spacing);
-            check(sedem_scene_run_until(m.sim, 0.0), m, "sedem_scene_run_until");
+            double now_ka = 0.0;  // 0 for a scene file; a checkpoint's own time
+            check(sedem_scene_get_time(m.sim, &now_ka), m, "sedem_scene_get_time");
+            check(sedem_scene_run_until(m.sim, now_ka), m, "sedem_scene_run_until");
             std::size_t ns = 0;
             const auto s = segments_of(m, ns);
             if (ns == 0) failf("%s: the scene has no basement segments to lay the profile grid on", config_file);
@@ -379,7 +401,7 @@ int bmi_initialize(Bmi *self, const char *config_file) {
                        SEDEM_ERR_EFFECT_OFF;
             m.end_y = m.duration_ka * kYearsPerKa;
             m.dt_y = m.interval_ka * kYearsPerKa;
-            m.now_y = 0.0;
+            m.now_y = now_ka * kYearsPerKa;
             double rate = 0;
             m.fault = sedem_scene_get_slip_rate(m.sim, &rate) == SEDEM_OK;
             m.tilt = sedem_scene_get_tilt_rate(m.sim, &rate) == SEDEM_OK;

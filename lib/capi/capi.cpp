@@ -22,6 +22,7 @@
 #include "core/version.hpp"
 #include "delta/biaxial.hpp"
 #include "delta/delta_run.hpp"
+#include "io/state_file.hpp"
 #include "delta/repose.hpp"
 #include "deposition/packages.hpp"
 #include "scene/scene_yaml.hpp"
@@ -37,6 +38,7 @@ struct sedem_sim {
     explicit sedem_sim(const sedem::SimulationOptions &o)
         : own(std::make_unique<sedem::Simulation>(o)), sim(*own) {}
     explicit sedem_sim(std::unique_ptr<sedem::delta::DeltaRun> d) : delta(std::move(d)), sim(delta->simulation()) {}
+    explicit sedem_sim(std::unique_ptr<sedem::Simulation> s) : own(std::move(s)), sim(*own) {}
 };
 
 namespace {
@@ -1379,6 +1381,30 @@ SEDEM_API sedem_status sedem_calibrate_biaxial(const sedem_material *material, c
         result->critical_cohesion_pa = r.critical.cohesion_pa;
         result->critical_cohesion_se_pa = r.critical.cohesion_se_pa;
         result->compacted = all ? 1 : 0;
+    });
+}
+
+SEDEM_API sedem_status sedem_save(const sedem_sim *sim, const char *path) {
+    SEDEM_HANDLE("sedem_save");
+    return guard(sim, [&] {
+        require("sedem_save", path);
+        if (sim->delta) sedem::delta::save_checkpoint(*sim->delta, path);
+        else sedem::io::save_simulation(sim->sim, path);
+    });
+}
+
+SEDEM_API sedem_status sedem_load(const char *path, sedem_sim **sim) {
+    if (!sim || !path) {
+        g_last_error = "sedem_load: path and sim must not be NULL";
+        if (sim) *sim = nullptr;
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    *sim = nullptr;
+    return guard(nullptr, [&] {
+        const sedem::io::CheckpointHeader h = sedem::io::read_checkpoint_header(path);
+        if (h.kind == "scene") *sim = new sedem_sim(sedem::delta::load_checkpoint(path));
+        else if (h.kind == "simulation") *sim = new sedem_sim(sedem::io::load_simulation(path));
+        else sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint '", path, "': unknown kind '", h.kind, "'");
     });
 }
 

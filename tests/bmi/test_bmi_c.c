@@ -313,12 +313,63 @@ static void test_basement_motion(void **state) {
     OK(m.finalize(&m));
 }
 
+/* A component saved through its simulator (sedem_save) starts again from the checkpoint: the
+ * current time is the checkpoint's, and the run goes on as the saved one does. */
+static void test_initialize_from_checkpoint(void **state) {
+    (void)state;
+    char path[256];
+    snprintf(path, sizeof path, "/tmp/sedem_bmi_checkpoint_%ld.h5", (long)getpid());
+    Bmi m, r;
+    register_bmi_sedem(&m);
+    register_bmi_sedem(&r);
+    OK(m.initialize(&m, scene_path));
+    OK(m.update_until(&m, 15000.0));
+    assert_int_equal(sedem_save(sedem_bmi_simulator(&m), path), SEDEM_OK);
+    OK(m.update_until(&m, 40000.0));
+    OK(r.initialize(&r, path));
+    double now = 0, t1 = 0;
+    OK(r.get_current_time(&r, &now));
+    OK(r.get_end_time(&r, &t1));
+    assert_true(now == 15000.0 && t1 == 40000.0);
+    OK(r.update_until(&r, 40000.0));
+    int nbytes = 0, nbytes_r = 0;
+    OK(m.get_var_nbytes(&m, "delta_sediment~placed__area", &nbytes));
+    OK(r.get_var_nbytes(&r, "delta_sediment~placed__area", &nbytes_r));
+    assert_int_equal(nbytes, nbytes_r);
+    double a = 0, b = 1;
+    OK(m.get_value(&m, "delta_sediment~placed__area", &a));
+    OK(r.get_value(&r, "delta_sediment~placed__area", &b));
+    assert_true(a == b);
+    size_t na = 0, nb = 0;
+    assert_int_equal(sedem_get_disc_count(sedem_bmi_simulator(&m), &na), SEDEM_OK);
+    assert_int_equal(sedem_get_disc_count(sedem_bmi_simulator(&r), &nb), SEDEM_OK);
+    assert_int_equal(na, nb);
+    double *xa = malloc(2 * na * sizeof *xa), *xb = malloc(2 * nb * sizeof *xb);
+    assert_int_equal(sedem_get_field(sedem_bmi_simulator(&m), SEDEM_FIELD_POSITION, xa, 2 * na, NULL), SEDEM_OK);
+    assert_int_equal(sedem_get_field(sedem_bmi_simulator(&r), SEDEM_FIELD_POSITION, xb, 2 * nb, NULL), SEDEM_OK);
+    assert_memory_equal(xa, xb, 2 * na * sizeof *xa);
+    free(xa);
+    free(xb);
+    OK(m.finalize(&m));
+    OK(r.finalize(&r));
+    /* A damaged checkpoint is refused with the library's message. */
+    FILE *f = fopen(path, "r+b");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    const long size = ftell(f);
+    fclose(f);
+    assert_int_equal(truncate(path, size / 2), 0);
+    FAILS(m.initialize(&m, path), path);
+    remove(path);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_function_is_set),
         cmocka_unit_test(test_time_and_updates),
         cmocka_unit_test(test_variables_inputs_and_outputs),
         cmocka_unit_test(test_basement_motion),
+        cmocka_unit_test(test_initialize_from_checkpoint),
     };
     return cmocka_run_group_tests_name("bmi_c", tests, write_scene, remove_scene);
 }

@@ -16,7 +16,8 @@ add_executable(sedem_capi_tests
   test_capi_guard.c
   test_capi_analysis.c
   test_capi_calibration.c
-  test_capi_bonds.c)
+  test_capi_bonds.c
+  test_capi_checkpoint.c)
 set_target_properties(sedem_capi_tests PROPERTIES
   C_STANDARD 99
   C_STANDARD_REQUIRED ON

@@ -120,5 +120,6 @@ int capi_run_guard(void);
 int capi_run_analysis(void);
 int capi_run_calibration(void);
 int capi_run_bonds(void);
+int capi_run_checkpoint(void);
 
 #endif

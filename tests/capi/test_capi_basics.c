@@ -406,6 +406,7 @@ static void test_null_handle_every_function(void **state) {
         ASSERT_NULL_HANDLE(sedem_get_bonds(NULL, ubuf, buf, buf, buf, 1, &sz), "sedem_get_bonds");
         ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");
     }
+    ASSERT_NULL_HANDLE(sedem_save(NULL, "unused.h5"), "sedem_save");
     ASSERT_NULL_HANDLE(sedem_set_time_step(NULL, 1e-4), "sedem_set_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step(NULL, &d), "sedem_get_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step_limit(NULL, &d), "sedem_get_time_step_limit");

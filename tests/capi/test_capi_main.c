@@ -18,5 +18,6 @@ int main(void) {
     failed += capi_run_guard();
     failed += capi_run_calibration();
     failed += capi_run_bonds();
+    failed += capi_run_checkpoint();
     return failed == 0 ? 0 : 1;
 }

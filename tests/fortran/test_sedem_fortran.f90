@@ -254,13 +254,13 @@ contains
   end subroutine
 
   subroutine test_scene()
-    type(sedem_simulation) :: sim, missing
+    type(sedem_simulation) :: sim, missing, loaded
     type(sedem_front) :: front
     type(sedem_front_options) :: fo
     type(sedem_area_balance) :: ab
     character(len=:), allocatable :: yaml
     character(len=1), parameter :: nl = new_line('a')
-    real(c_double), allocatable :: dep(:), pkg(:), x(:), z(:), xy(:, :), r(:), segs(:, :), z_of(:)
+    real(c_double), allocatable :: dep(:), pkg(:), x(:), z(:), xy(:, :), r(:), segs(:, :), z_of(:), xy2(:, :)
     real(c_double) :: t, sl, rate
     integer(c_size_t) :: n
     integer :: k
@@ -336,6 +336,20 @@ contains
     call check_status(sim%scene_area_balance(ab), SEDEM_OK, 'scene_area_balance')
     call check(ab%packages > 0 .and. abs(ab%placed_m2 + ab%unplaced_m2 + ab%carried_m2 - ab%supplied_m2) <= &
                1e-9_c_double * ab%supplied_m2, 'area balance adds up')
+    ! Checkpoint and restart: the loaded scene continues exactly as the saved one.
+    call check_status(sim%save('fortran_checkpoint.h5'), SEDEM_OK, 'save')
+    call check_status(sim%scene_run_until(40.0_c_double), SEDEM_OK, 'run the original on')
+    call check_status(sim%get_positions(xy), SEDEM_OK, 'positions of the original')
+    call check_status(loaded%load('fortran_checkpoint.h5'), SEDEM_OK, 'load')
+    call check_status(loaded%scene_time(t), SEDEM_OK, 'scene_time of the loaded')
+    call check(t == 28.0_c_double, 'loaded at 28 ka')
+    call check_status(loaded%scene_run_until(40.0_c_double), SEDEM_OK, 'run the loaded on')
+    call check_status(loaded%get_positions(xy2), SEDEM_OK, 'positions of the loaded')
+    call check(size(xy2) == size(xy), 'same disc count after restart')
+    if (size(xy2) == size(xy)) call check(all(xy2 == xy), 'same positions after restart')
+    call loaded%destroy()
+    call check_status(loaded%load('/nonexistent/checkpoint.h5'), SEDEM_ERR_INVALID_ARGUMENT, 'load a missing file')
+    call check(index(loaded%last_error(), '/nonexistent/checkpoint.h5') > 0, 'missing checkpoint message')
     call sim%destroy()
 
     call check_status(missing%from_scene_file('/nonexistent/scene.yaml'), SEDEM_ERR_INVALID_ARGUMENT, 'missing file')

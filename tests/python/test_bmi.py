@@ -352,3 +352,25 @@ def test_column_porosity_and_mean_age(bmi):
     total = float(np.sum(age[ok] * aged[ok]))
     ages = bmi.get_current_time() - s.deposition_times * 1000.0
     assert total == pytest.approx(float(np.sum(np.pi * s.radii ** 2 * ages)), rel=1e-9)
+
+
+def test_initialize_from_checkpoint(scene_file, tmp_path):
+    """A component saved through its scene starts again from the checkpoint at its time and goes
+    on exactly as the saved one; a checkpoint of a plain simulator is refused."""
+    a = BmiSedem()
+    a.initialize(scene_file)
+    a.update_until(15000.0)
+    a.scene.save(tmp_path / "state.h5")
+    a.update_until(40000.0)
+    b = BmiSedem()
+    b.initialize(str(tmp_path / "state.h5"))
+    assert b.get_current_time() == 15000.0 and b.get_end_time() == a.get_end_time()
+    b.update_until(40000.0)
+    assert np.array_equal(b.scene.positions, a.scene.positions)
+    assert value(b, "delta_sediment~placed__area") == value(a, "delta_sediment~placed__area")
+    a.finalize()
+    b.finalize()
+    sim = sedem.Simulation()
+    sim.save(tmp_path / "plain.h5")
+    with pytest.raises(sedem.InvalidArgumentError, match="not of a scene"):
+        BmiSedem().initialize(str(tmp_path / "plain.h5"))

@@ -255,3 +255,47 @@ def test_calibrate_repose_and_biaxial_of_a_soft_material():
         sedem.calibrate_biaxial([1e5], pressures=3)
     with pytest.raises(sedem.InvalidArgumentError, match="sedem_calibrate_biaxial.*compaction_friction"):
         sedem.calibrate_biaxial([1e5], dict(soft), compaction_friction=-1.0, **small)
+
+
+def test_checkpoint_continues_bitwise(tmp_path):
+    """A scene and a plain simulator saved, loaded and continued match the originals exactly."""
+    s = sedem.Scene.from_text(SCENE, name="inline.yaml")
+    s.run_until(15.0)
+    s.set_supply_rate(1500.0)
+    s.save(tmp_path / "scene.h5")
+    s.run_until(40.0)
+    back = sedem.load(tmp_path / "scene.h5")
+    assert isinstance(back, sedem.Scene)
+    assert back.time_ka == 15.0 and back.supply_rate == 1500.0
+    back.run_until(40.0)
+    assert np.array_equal(back.ids, s.ids)
+    assert np.array_equal(back.positions, s.positions)
+    assert np.array_equal(back.velocities, s.velocities)
+    assert back.area_balance == s.area_balance
+
+    sim = sedem.Simulation(effects=["rotation", "viscous_damping"], viscous_damping=1.0, domain_min=(-5, -5),
+                           domain_max=(5, 5))
+    m = sim.add_material(density=2000, normal_stiffness=1e6, shear_stiffness=2e5, friction=0.5)
+    floor = sim.add_body(0.5)
+    sim.add_polyline(floor, [(-4, 0), (4, 0)])
+    sim.add_discs([(x * 0.25, 0.5 + 0.01 * x) for x in range(-8, 8)], radius=0.1, material=m)
+    sim.step(2000)
+    sim.save(str(tmp_path / "sim.h5"))
+    sim.step(2000)
+    plain = sedem.Simulation.load(tmp_path / "sim.h5")
+    assert type(plain) is sedem.Simulation
+    plain.step(2000)
+    assert np.array_equal(plain.positions, sim.positions)
+    assert np.array_equal(plain.get_field(sedem.Field.ANGULAR_VELOCITY), sim.get_field(sedem.Field.ANGULAR_VELOCITY))
+    assert plain.time == sim.time
+
+
+def test_checkpoint_errors(tmp_path):
+    with pytest.raises(sedem.InvalidArgumentError, match="no such file"):
+        sedem.load(tmp_path / "missing.h5")
+    (tmp_path / "text.h5").write_text("not a checkpoint\n")
+    with pytest.raises(sedem.InvalidArgumentError, match="not an HDF5 file"):
+        sedem.load(tmp_path / "text.h5")
+    s = sedem.Scene.from_text(SCENE, name="inline.yaml")
+    with pytest.raises(sedem.InvalidArgumentError, match="cannot create"):
+        s.save(tmp_path / "no" / "dir" / "x.h5")

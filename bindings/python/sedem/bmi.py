@@ -26,8 +26,8 @@ except ImportError as e:  # pragma: no cover - depends on the environment
     raise ImportError("sedem.bmi needs the bmipy package (pip install bmipy)") from e
 
 from .analysis import surface_profile_of
-from .errors import EffectOffError, WrongOrderError
-from .simulation import Scene
+from .errors import EffectOffError, InvalidArgumentError, WrongOrderError
+from .simulation import Scene, load
 
 __all__ = ["BmiSedem"]
 
@@ -131,6 +131,25 @@ _STRAIN_VARS = (
 )
 
 
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+
+
+def _open(path):
+    """A Scene from a scene file or from a checkpoint (an HDF5 file) of a scene."""
+    try:
+        with open(path, "rb") as f:
+            checkpoint = f.read(8) == _HDF5_SIGNATURE
+    except OSError:
+        checkpoint = False   # Scene.from_file reports the missing or unreadable file
+    if not checkpoint:
+        return Scene.from_file(path)
+    sim = load(path)
+    if not isinstance(sim, Scene):
+        sim.close()
+        raise InvalidArgumentError(f"{path}: a checkpoint of a simulator, not of a scene: the BMI component runs scenes")
+    return sim
+
+
 class BmiSedem(Bmi):
     """BMI 2.0 of a sedem scene (a whole delta experiment from a scene file).
 
@@ -152,15 +171,17 @@ class BmiSedem(Bmi):
 
     # ---- control ------------------------------------------------------------------------
     def initialize(self, config_file):
-        """Create the scene from the YAML scene file ``config_file`` (path) and run it to 0 ka.
-        A bad file raises :class:`sedem.InvalidArgumentError` with the library's message
-        (``file:line:column: key.path: what is wrong``)."""
+        """Create the scene from the YAML scene file ``config_file`` (path) and run it to 0 ka,
+        or continue a run from a checkpoint file written by ``self.scene.save(path)`` (an HDF5
+        file; the current time is then the checkpoint's). A bad file raises
+        :class:`sedem.InvalidArgumentError` with the library's message (``file:line:column:
+        key.path: what is wrong``)."""
         if self._scene is not None:
             self.finalize()
         if config_file is None:
             raise ValueError("initialize: expected the path of a scene file, got None")
         path = os.fspath(config_file)
-        scene = Scene.from_file(path)
+        scene = _open(path)
         try:
             # sedem_scene_get_duration, _get_package_interval, _get_profile_spacing
             duration_ka, interval_ka = scene.duration_ka, scene.package_interval_ka
@@ -168,7 +189,8 @@ class BmiSedem(Bmi):
             if not (interval_ka > 0 and duration_ka >= interval_ka and spacing_m > 0):
                 raise ValueError(f"{path}: unexpected schedule: duration {duration_ka} ka, "
                                  f"package interval {interval_ka} ka, profile spacing {spacing_m} m")
-            scene.run_until(0.0)
+            now_ka = scene.time_ka   # 0 for a scene file; a checkpoint's own time
+            scene.run_until(now_ka)
             segments = scene.segments
             xs = segments[:, [0, 2]]
             x0, x1 = float(xs.min()), float(xs.max())
@@ -194,7 +216,7 @@ class BmiSedem(Bmi):
         self._interval_ka = interval_ka
         self._end_y = duration_ka * YEARS_PER_KA
         self._dt_y = interval_ka * YEARS_PER_KA
-        self._now_y = 0.0
+        self._now_y = now_ka * YEARS_PER_KA
         self._dx = spacing_m
         n = int(math.floor((x1 - x0) / spacing_m * (1.0 + 1e-12))) + 1
         self._x = x0 + spacing_m * np.arange(n, dtype=np.float64)

@@ -17,7 +17,7 @@ from ._convert import (fill_struct, float_array, id_array, per_disc, struct_dict
 from .constants import (Effect, Field, InstabilityCause, accuracy_value, disc_record_value, effect_flags,
                         field_value, placement_value)
 
-__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance"]
+__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance", "load"]
 
 
 @dataclass(frozen=True)
@@ -518,6 +518,21 @@ class Simulation:
         placed, area_placed, complete = capi.add_package(self.handle, p)
         return PackageResult(placed, area_placed, bool(complete))
 
+    # ---- checkpoint and restart -----------------------------------------------------------
+    def save(self, path):
+        """Write the whole state to an HDF5 checkpoint (str or os.PathLike; sedem_save): a
+        simulator loaded from it with :func:`load` continues bitwise as this one does, on any
+        thread count. A scene saves its schedule, records and host changes too. Saving does not
+        change the simulator; a failed save leaves an earlier file at path as it was."""
+        capi.save(self.handle, text("path", os.fspath(path)))
+
+    @staticmethod
+    def load(path):
+        """The simulator saved in a checkpoint (sedem_load): a :class:`Scene` if a scene was
+        saved, else a :class:`Simulation`. A missing, truncated, damaged or foreign file raises
+        InvalidArgumentError naming it."""
+        return load(path)
+
     def surface_profile(self, x):
         """Height z (m) of the upper envelope of the discs and every boundary segment at each
         sample x (array-like, m, any order); NaN where nothing lies under x. A new array."""
@@ -646,3 +661,16 @@ class Scene(Simulation):
         out, _ = capi.scene_get_disc_records(self.handle, int(r), self.disc_count)
         return out
 
+
+def load(path):
+    """The simulator saved in the checkpoint at path by :meth:`Simulation.save` (sedem_load): a
+    :class:`Scene` if a scene was saved, else a :class:`Simulation`, with the saved thread count.
+    A missing, truncated, damaged or foreign file raises InvalidArgumentError naming it."""
+    from .errors import WrongOrderError
+
+    handle = capi.load(text("path", os.fspath(path)))
+    try:
+        capi.scene_get_time(handle)
+    except WrongOrderError:
+        return Simulation._adopt(handle)
+    return Scene._adopt(handle)

@@ -1,0 +1,166 @@
+/* Checkpoint and restart through the C API: a simulator and a scene simulator saved, loaded into a
+ * new handle and continued match the originals bit for bit; bad paths and files are refused with a
+ * message and no handle. */
+#include "capi_test.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void temp_path(char *buf, size_t n, const char *name) {
+    snprintf(buf, n, "/tmp/sedem_capi_checkpoint_%ld_%s.h5", (long)getpid(), name);
+}
+
+/* Every field of every disc, in row order, bit for bit. */
+static void expect_same_discs(const sedem_sim *a, const sedem_sim *b) {
+    size_t na = 0, nb = 0;
+    ASSERT_OK(a, sedem_get_disc_count(a, &na));
+    ASSERT_OK(b, sedem_get_disc_count(b, &nb));
+    assert_int_equal(na, nb);
+    const sedem_field fields[] = {SEDEM_FIELD_POSITION, SEDEM_FIELD_VELOCITY, SEDEM_FIELD_FORCE,
+                                  SEDEM_FIELD_ANGULAR_VELOCITY};
+    double *fa = malloc(2 * na * sizeof *fa + 8), *fb = malloc(2 * nb * sizeof *fb + 8);
+    uint32_t effects = 0;
+    ASSERT_OK(a, sedem_get_effects(a, &effects));
+    const size_t nf = (effects & SEDEM_EFFECT_ROTATION) ? 4 : 3;
+    for (size_t k = 0; k < nf; ++k) {
+        const size_t len = (size_t)sedem_field_components(fields[k]) * na;
+        ASSERT_OK(a, sedem_get_field(a, fields[k], fa, len, NULL));
+        ASSERT_OK(b, sedem_get_field(b, fields[k], fb, len, NULL));
+        assert_memory_equal(fa, fb, len * sizeof *fa);
+    }
+    free(fa);
+    free(fb);
+    double ta = 0, tb = 1;
+    ASSERT_OK(a, sedem_get_time(a, &ta));
+    ASSERT_OK(b, sedem_get_time(b, &tb));
+    assert_memory_equal(&ta, &tb, sizeof ta);
+}
+
+static sedem_sim *rotating_pile(void) {
+    sedem_sim *sim = capi_create(SEDEM_EFFECT_ROTATION | SEDEM_EFFECT_VISCOUS_DAMPING | SEDEM_EFFECT_BODY_MOTION, 0.0, -9.81);
+    capi_add_soft_material(sim);
+    int32_t body = -1;
+    ASSERT_OK(sim, sedem_add_body(sim, 0.5, &body));
+    const double floor[4] = {-1.0, -0.9, 1.0, -0.9};
+    int32_t seg = -1;
+    ASSERT_OK(sim, sedem_add_polyline(sim, body, floor, 2, 0, &seg));
+    const double v[2] = {0.01, 0.0}, pivot[2] = {0.0, 0.0};
+    ASSERT_OK(sim, sedem_set_body_motion(sim, body, v, 0.0, pivot));
+    double xy[2 * 60], r[60];
+    int32_t mat[60];
+    for (int k = 0; k < 60; ++k) {
+        xy[2 * k] = -0.5 + 0.1 * (k % 10) + 0.01 * (k / 10);
+        xy[2 * k + 1] = -0.7 + 0.1 * (k / 10);
+        r[k] = 0.045;
+        mat[k] = 0;
+    }
+    ASSERT_OK(sim, sedem_add_discs(sim, 60, xy, r, mat, NULL, NULL));
+    return sim;
+}
+
+static void test_simulator_continues_bitwise(void **state) {
+    (void)state;
+    char path[256];
+    temp_path(path, sizeof path, "sim");
+    sedem_sim *sim = rotating_pile();
+    ASSERT_OK(sim, sedem_step(sim, 3000));
+    ASSERT_OK(sim, sedem_save(sim, path));
+    ASSERT_OK(sim, sedem_step(sim, 3000));
+    sedem_sim *loaded = NULL;
+    ASSERT_OK(NULL, sedem_load(path, &loaded));
+    assert_non_null(loaded);
+    uint32_t ea = 0, eb = 1;
+    ASSERT_OK(sim, sedem_get_effects(sim, &ea));
+    ASSERT_OK(loaded, sedem_get_effects(loaded, &eb));
+    assert_int_equal(ea, eb);
+    double t = 0;
+    ASSERT_FAIL(loaded, sedem_scene_get_time(loaded, &t), SEDEM_ERR_WRONG_ORDER, "not made from a scene");
+    ASSERT_OK(loaded, sedem_step(loaded, 3000));
+    expect_same_discs(sim, loaded);
+    sedem_destroy(loaded);
+    sedem_destroy(sim);
+    remove(path);
+}
+
+static const char *kScene =
+    "materials:\n"
+    "  - {name: gravel, normal_stiffness: 1.0e9, shear_stiffness: 2.0e8, friction: 0.3}\n"
+    "bodies:\n"
+    "  - name: basin\n"
+    "    polylines:\n"
+    "      - [[-500, 300], [-500, 0], [0, -80], [1500, -80], [1500, 300]]\n"
+    "domain: {min: [-600, -400], max: [1600, 400]}\n"
+    "viscous_damping: 1.0e5\n"
+    "effects: [viscous_damping]\n"
+    "sea_level: {initial_m: 0, rate_m_per_ka: 0.5}\n"
+    "supply:\n"
+    "  area_m2_per_ka: 2000\n"
+    "  package_interval_ka: 10\n"
+    "  radius: {distribution: uniform, min_m: 15, max_m: 25}\n"
+    "time: {duration_ka: 40, model_seconds_per_ka: 1, settle_model_seconds: 2, output_ka: [20, 40]}\n";
+
+static void test_scene_continues_bitwise(void **state) {
+    (void)state;
+    char path[256];
+    temp_path(path, sizeof path, "scene");
+    sedem_sim *sim = NULL;
+    ASSERT_OK(NULL, sedem_create_from_scene_text(kScene, "inline.yaml", &sim));
+    ASSERT_OK(sim, sedem_scene_run_until(sim, 15.0));
+    ASSERT_OK(sim, sedem_scene_set_supply_rate(sim, 3000.0));  /* a host's change travels with the state */
+    ASSERT_OK(sim, sedem_save(sim, path));
+    ASSERT_OK(sim, sedem_scene_run_until(sim, 40.0));
+    sedem_sim *loaded = NULL;
+    ASSERT_OK(NULL, sedem_load(path, &loaded));
+    double t = 0, rate = 0;
+    ASSERT_OK(loaded, sedem_scene_get_time(loaded, &t));
+    ASSERT_DBL_EQ(t, 15.0);
+    ASSERT_OK(loaded, sedem_scene_get_supply_rate(loaded, &rate));
+    ASSERT_DBL_EQ(rate, 3000.0);
+    ASSERT_OK(loaded, sedem_scene_run_until(loaded, 40.0));
+    expect_same_discs(sim, loaded);
+    sedem_area_balance a, b;
+    sedem_area_balance_init(&a);
+    sedem_area_balance_init(&b);
+    ASSERT_OK(sim, sedem_scene_get_area_balance(sim, &a));
+    ASSERT_OK(loaded, sedem_scene_get_area_balance(loaded, &b));
+    ASSERT_DBL_EQ(a.placed_m2, b.placed_m2);
+    ASSERT_DBL_EQ(a.supplied_m2, b.supplied_m2);
+    sedem_destroy(loaded);
+    sedem_destroy(sim);
+    remove(path);
+}
+
+static void test_bad_paths_and_files(void **state) {
+    (void)state;
+    sedem_sim *loaded = (sedem_sim *)&loaded; /* not NULL: a failed load must set it to NULL */
+    assert_int_equal(sedem_load(NULL, &loaded), SEDEM_ERR_NULL_ARGUMENT);
+    assert_int_equal(sedem_load("x.h5", NULL), SEDEM_ERR_NULL_ARGUMENT);
+    loaded = (sedem_sim *)&loaded;
+    ASSERT_FAIL(NULL, sedem_load("/nonexistent/dir/state.h5", &loaded), SEDEM_ERR_INVALID_ARGUMENT, "/nonexistent/dir/state.h5");
+    assert_null(loaded);
+    char path[256];
+    temp_path(path, sizeof path, "text");
+    FILE *f = fopen(path, "w");
+    fputs("not a checkpoint\n", f);
+    fclose(f);
+    ASSERT_FAIL(NULL, sedem_load(path, &loaded), SEDEM_ERR_INVALID_ARGUMENT, "not an HDF5 file");
+    assert_null(loaded);
+    remove(path);
+
+    sedem_sim *sim = rotating_pile();
+    ASSERT_FAIL(sim, sedem_save(sim, NULL), SEDEM_ERR_NULL_ARGUMENT, "sedem_save");
+    ASSERT_FAIL(sim, sedem_save(sim, "/nonexistent/dir/state.h5"), SEDEM_ERR_INVALID_ARGUMENT, "cannot create");
+    ASSERT_FAIL(sim, sedem_save(sim, ""), SEDEM_ERR_INVALID_ARGUMENT, "empty path");
+    sedem_destroy(sim);
+}
+
+int capi_run_checkpoint(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_simulator_continues_bitwise),
+        cmocka_unit_test(test_scene_continues_bitwise),
+        cmocka_unit_test(test_bad_paths_and_files),
+    };
+    return cmocka_run_group_tests_name("checkpoint", tests, NULL, NULL);
+}
