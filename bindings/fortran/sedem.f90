@@ -37,6 +37,9 @@ module sedem
     SEDEM_EFFECT_BODY_MOTION = 8, SEDEM_EFFECT_ENERGY_TRACKING = 16, SEDEM_EFFECT_ROLLING_RESISTANCE = 32, &
     SEDEM_EFFECT_BONDS = 64
 
+  ! ---- flags of sedem_run_file_create -----------------------------------------------------------
+  integer(c_int32_t), parameter :: SEDEM_RUN_FILE_VTK_SERIES = 1
+
   ! ---- instability causes, fields, placements -------------------------------------------------
   integer(c_int32_t), parameter, public :: &
     SEDEM_INSTABILITY_NONE = 0, SEDEM_INSTABILITY_NON_FINITE = 1, SEDEM_INSTABILITY_OVERLAP = 2, &
@@ -276,6 +279,8 @@ module sedem
   public :: sedem_diagnostics_init, sedem_get_diagnostics, sedem_package_init, sedem_add_package
   public :: sedem_create_from_scene_file, sedem_create_from_scene_text, sedem_scene_run_until
   public :: sedem_save, sedem_load
+  public :: sedem_run_file_create, sedem_run_file_write, sedem_run_file_close, sedem_run_file_get_snapshot_count
+  public :: sedem_run_file_last_error, SEDEM_RUN_FILE_VTK_SERIES
   public :: sedem_scene_get_time, sedem_scene_get_sea_level, sedem_scene_get_deposition_times
   public :: sedem_scene_get_disc_records, sedem_scene_get_duration, sedem_scene_get_package_interval
   public :: sedem_scene_get_profile_spacing
@@ -909,6 +914,39 @@ module sedem
       type(c_ptr), value, intent(in) :: s
       integer(c_size_t) :: n
     end function
+    ! Run files: the HDF5 + XDMF output of `sedem run`, from any host (sedem.h). The file handle
+    ! is a type(c_ptr); its messages come from sedem_run_file_last_error.
+    function sedem_run_file_create(sim, path, flags, file) bind(C, name="sedem_run_file_create") result(status)
+      import :: c_ptr, c_int, c_char, c_int32_t
+      type(c_ptr), value :: sim
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t), value :: flags
+      type(c_ptr), intent(out) :: file
+      integer(c_int) :: status
+    end function
+    function sedem_run_file_write(file, sim, time_ka, sea_level_m) bind(C, name="sedem_run_file_write") result(status)
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: file, sim
+      real(c_double), value :: time_ka, sea_level_m
+      integer(c_int) :: status
+    end function
+    function sedem_run_file_close(file) bind(C, name="sedem_run_file_close") result(status)
+      import :: c_ptr, c_int
+      type(c_ptr), value :: file
+      integer(c_int) :: status
+    end function
+    function sedem_run_file_last_error_c(file) bind(C, name="sedem_run_file_last_error") result(message)
+      import :: c_ptr
+      type(c_ptr), value :: file
+      type(c_ptr) :: message
+    end function
+    function sedem_run_file_get_snapshot_count(file, count) bind(C, name="sedem_run_file_get_snapshot_count") &
+        result(status)
+      import :: c_ptr, c_int, c_size_t
+      type(c_ptr), value :: file
+      integer(c_size_t), intent(out) :: count
+      integer(c_int) :: status
+    end function
     ! Checkpoint and restart: the whole state to an HDF5 file and back (sedem.h).
     function sedem_save(sim, path) bind(C, name="sedem_save") result(status)
       import :: c_ptr, c_int, c_char
@@ -1055,6 +1093,13 @@ contains
     integer(c_int), intent(in) :: status
     character(len=:), allocatable :: s
     s = f_string(sedem_status_name(status))
+  end function
+
+  !> Message of the last failed call on a run file (sedem_run_file_last_error).
+  function sedem_run_file_last_error(file) result(s)
+    type(c_ptr), intent(in) :: file
+    character(len=:), allocatable :: s
+    s = f_string(sedem_run_file_last_error_c(file))
   end function
 
   !> Message of the last failed call without a handle (creation, the analysis procedures).

@@ -153,10 +153,30 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_handle_call(sedem_scene_get_deposition_times)
 %sedem_handle_call(sedem_scene_get_disc_records)
 %sedem_handle_call(sedem_py_surface_profile)
+%sedem_handle_call(sedem_run_file_create)
+/* Calls on a run file: the message is in sedem_run_file_last_error(file). sedem_run_file_close
+ * frees the file, so its message is in sedem_last_error(NULL) (the default typemap). */
+%define %sedem_run_file_call(NAME)
+%exception NAME {
+  $action
+  if (result != SEDEM_OK) {
+    if (result != SEDEM_PY_ERROR_SET) sedem_py_raise(result, sedem_run_file_last_error(arg1));
+    SWIG_fail;
+  }
+}
+%enddef
+%sedem_run_file_call(sedem_run_file_write)
+%sedem_run_file_call(sedem_run_file_get_snapshot_count)
 
 /* ---- the handle ------------------------------------------------------------------------------ */
 %typemap(in, numinputs=0) sedem_sim **sim (sedem_sim *handle = NULL) { $1 = &handle; }
 %typemap(argout) sedem_sim **sim {
+  $result = SWIG_Python_AppendOutput($result, SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum),
+                                                                 $*1_descriptor, 0));
+}
+
+%typemap(in, numinputs=0) sedem_run_file **file (sedem_run_file *handle = NULL) { $1 = &handle; }
+%typemap(argout) sedem_run_file **file {
   $result = SWIG_Python_AppendOutput($result, SWIG_NewPointerObj(SWIG_as_voidptr(handle$argnum),
                                                                  $*1_descriptor, 0));
 }

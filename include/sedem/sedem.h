@@ -962,6 +962,41 @@ SEDEM_API sedem_status sedem_calibrate_biaxial(const sedem_material *material, c
 SEDEM_API sedem_status sedem_save(const sedem_sim *sim, const char *path);
 SEDEM_API sedem_status sedem_load(const char *path, sedem_sim **sim);
 
+/* ---------------------------------------------------------------------------------------------
+ * Run files: the HDF5 + XDMF output `sedem run` writes (docs/output-format.md), from any host
+ *
+ * sedem_run_file_create makes (truncates) path and the XDMF index beside it (path with its
+ * extension replaced by .xdmf; unknown flags are SEDEM_ERR_INVALID_ARGUMENT), with the metadata of a scene simulator (scene text, seed, time
+ * compression, duration) or empty metadata for a plain one. Each sedem_run_file_write appends a
+ * snapshot of sim as it is now, flushed before the call returns, so a host that dies keeps every
+ * snapshot it wrote: for a scene simulator every block `sedem run` writes (deposition records,
+ * surface profile, front, strain, bonds), at the scene's time and sea level when time_ka and
+ * sea_level_m are NAN; for a plain simulator the discs and the boundary, at the geological time
+ * time_ka (ka) and sea level sea_level_m (m) the host gives (finite; times never decreasing).
+ * Errors of a write (SEDEM_ERR_INVALID_ARGUMENT for bad values, SEDEM_ERR_INTERNAL for a failed
+ * HDF5 write such as a full disk) are in sedem_run_file_last_error(file) and leave the file as it
+ * was. sedem_run_file_close closes and frees the handle (NULL: nothing to do) and reports a failed
+ * close. A run file handle is not thread-safe; it does not keep sim alive.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct sedem_run_file sedem_run_file;
+
+/* Flags of sedem_run_file_create. */
+enum {
+    /* Also write the VTK series beside the file: <stem>_vtk/NNNNNN.vtu per snapshot (discs as
+     * vertices, segments as lines) and <stem>.pvd listing them; meshio and ParaView read both. */
+    SEDEM_RUN_FILE_VTK_SERIES = 1u << 0
+};
+
+SEDEM_API sedem_status sedem_run_file_create(const sedem_sim *sim, const char *path, uint32_t flags,
+                                             sedem_run_file **file);
+SEDEM_API sedem_status sedem_run_file_write(sedem_run_file *file, const sedem_sim *sim, double time_ka,
+                                            double sea_level_m);
+SEDEM_API sedem_status sedem_run_file_close(sedem_run_file *file);
+/* The message of the last failed call on file ("" if none); for file NULL, sedem_last_error(NULL). */
+SEDEM_API const char *sedem_run_file_last_error(const sedem_run_file *file);
+/* Snapshots written so far. */
+SEDEM_API sedem_status sedem_run_file_get_snapshot_count(const sedem_run_file *file, size_t *count);
+
 #ifdef __cplusplus
 }
 #endif

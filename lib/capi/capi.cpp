@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <cmath>
+#include <ctime>
 #include <random>
 
 #include "analysis/failure.hpp"
@@ -22,6 +23,7 @@
 #include "core/version.hpp"
 #include "delta/biaxial.hpp"
 #include "delta/delta_run.hpp"
+#include "io/run_output.hpp"
 #include "io/state_file.hpp"
 #include "delta/repose.hpp"
 #include "deposition/packages.hpp"
@@ -39,6 +41,11 @@ struct sedem_sim {
         : own(std::make_unique<sedem::Simulation>(o)), sim(*own) {}
     explicit sedem_sim(std::unique_ptr<sedem::delta::DeltaRun> d) : delta(std::move(d)), sim(delta->simulation()) {}
     explicit sedem_sim(std::unique_ptr<sedem::Simulation> s) : own(std::move(s)), sim(*own) {}
+};
+
+struct sedem_run_file {
+    std::unique_ptr<sedem::io::RunWriter> writer;
+    mutable std::string last_error;
 };
 
 namespace {
@@ -94,6 +101,56 @@ template <class F> void in_context(const char *fn, F &&body) {
     } catch (const sedem::Error &e) {
         throw sedem::Error(e.status, std::string(fn) + ": " + e.what());
     }
+}
+
+// guard() for calls on a run file: the message goes to the file's last error.
+template <class F> sedem_status run_file_guard(const sedem_run_file *f, F &&body) {
+    try {
+        body();
+        return SEDEM_OK;
+    } catch (const sedem::Error &e) {
+        f->last_error = e.what();
+        return e.status;
+    } catch (const std::bad_alloc &) {
+        f->last_error = "out of memory";
+        return SEDEM_ERR_OUT_OF_MEMORY;
+    } catch (const std::exception &e) {
+        f->last_error = std::string("internal error: ") + e.what();
+        return SEDEM_ERR_INTERNAL;
+    } catch (...) {
+        f->last_error = "internal error";
+        return SEDEM_ERR_INTERNAL;
+    }
+}
+
+// A snapshot of a plain simulator: its discs (ascending id) and boundary, no deposition records.
+sedem::io::SnapshotData plain_snapshot(const sedem::Simulation &sim, double time_ka, double sea_level_m) {
+    sedem::io::SnapshotData s;
+    s.time_ka = time_ka;
+    s.model_time_s = sim.time();
+    s.sea_level_m = sea_level_m;
+    s.step = sim.step_count();
+    const sedem::ParticleStore &p = sim.particles();
+    for (std::uint32_t row : sim.id_order()) {
+        s.id.push_back(p.id[row]);
+        s.x.push_back(p.x[row]);
+        s.z.push_back(p.y[row]);
+        s.radius.push_back(p.radius[row]);
+        s.vx.push_back(p.vx[row]);
+        s.vz.push_back(p.vy[row]);
+        s.material.push_back(p.material[row]);
+        s.deposition_time_ka.push_back(NAN);
+        s.package.push_back(-1);
+        s.packet.push_back(-1);
+    }
+    const sedem::Segments &sg = sim.segments();
+    for (std::size_t k = 0; k < sg.size(); ++k) {
+        s.segments.insert(s.segments.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
+        s.segment_body.push_back(sg.body[k]);
+    }
+    if (std::any_of(sg.radius.begin(), sg.radius.end(), [](double r) { return r > 0.0; })) s.segment_radius = sg.radius;
+    for (int b = 0; b < sim.body_count(); ++b) s.body_names.push_back("body " + std::to_string(b));
+    return s;
 }
 
 #define SEDEM_HANDLE(fn) \
@@ -1405,6 +1462,77 @@ SEDEM_API sedem_status sedem_load(const char *path, sedem_sim **sim) {
         if (h.kind == "scene") *sim = new sedem_sim(sedem::delta::load_checkpoint(path));
         else if (h.kind == "simulation") *sim = new sedem_sim(sedem::io::load_simulation(path));
         else sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint '", path, "': unknown kind '", h.kind, "'");
+    });
+}
+
+// ---- run files ---------------------------------------------------------------------------------
+
+SEDEM_API sedem_status sedem_run_file_create(const sedem_sim *sim, const char *path, uint32_t flags,
+                                             sedem_run_file **file) {
+    SEDEM_HANDLE("sedem_run_file_create");
+    return guard(sim, [&] {
+        require("sedem_run_file_create", path, file);
+        *file = nullptr;
+        if (flags & ~static_cast<uint32_t>(SEDEM_RUN_FILE_VTK_SERIES))
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_run_file_create: unknown flags 0x", std::hex,
+                        flags & ~static_cast<uint32_t>(SEDEM_RUN_FILE_VTK_SERIES));
+        char stamp[32];
+        const std::time_t now = std::time(nullptr);
+        std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+        sedem::io::RunMetadata meta;
+        if (sim->delta) meta = sim->delta->metadata(sedem::version_string(), stamp);
+        else {
+            meta.library_version = sedem::version_string();
+            meta.start_time_utc = stamp;
+        }
+        auto f = std::make_unique<sedem_run_file>();
+        f->writer = std::make_unique<sedem::io::RunWriter>(path, meta, (flags & SEDEM_RUN_FILE_VTK_SERIES) != 0);
+        *file = f.release();
+    });
+}
+
+SEDEM_API sedem_status sedem_run_file_write(sedem_run_file *file, const sedem_sim *sim, double time_ka, double sea_level_m) {
+    if (!file) {
+        g_last_error = "sedem_run_file_write: file is NULL";
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    return run_file_guard(file, [&] {
+        if (!sim) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, "sedem_run_file_write: sim is NULL");
+        sedem::io::SnapshotData s;
+        if (sim->delta) {
+            s = sim->delta->snapshot();
+            if (!std::isnan(time_ka)) s.time_ka = time_ka;
+            if (!std::isnan(sea_level_m)) s.sea_level_m = sea_level_m;
+        } else {
+            if (!std::isfinite(time_ka) || !std::isfinite(sea_level_m))
+                sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_run_file_write: a plain simulator needs a finite time_ka and "
+                            "sea_level_m, got ", time_ka, " ka and ", sea_level_m, " m");
+            s = plain_snapshot(sim->sim, time_ka, sea_level_m);
+        }
+        file->writer->write(s);
+    });
+}
+
+SEDEM_API sedem_status sedem_run_file_close(sedem_run_file *file) {
+    if (!file) return SEDEM_OK;
+    std::unique_ptr<sedem_run_file> own(file);
+    const sedem_status st = run_file_guard(file, [&] { file->writer->close(); });
+    if (st != SEDEM_OK) g_last_error = file->last_error;
+    return st;
+}
+
+SEDEM_API const char *sedem_run_file_last_error(const sedem_run_file *file) {
+    return file ? file->last_error.c_str() : g_last_error.c_str();
+}
+
+SEDEM_API sedem_status sedem_run_file_get_snapshot_count(const sedem_run_file *file, size_t *count) {
+    if (!file) {
+        g_last_error = "sedem_run_file_get_snapshot_count: file is NULL";
+        return SEDEM_ERR_NULL_ARGUMENT;
+    }
+    return run_file_guard(file, [&] {
+        if (!count) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, "sedem_run_file_get_snapshot_count: count is NULL");
+        *count = file->writer->snapshot_count();
     });
 }
 

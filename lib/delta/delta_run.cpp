@@ -829,7 +829,7 @@ std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::str
     char stamp[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    io::RunWriter writer(out_dir + "/run.h5", run->metadata(version_string(), stamp));
+    io::RunWriter writer(out_dir + "/run.h5", run->metadata(version_string(), stamp), ctl.vtk_series);
     RunOutcome local;
     continue_run(*run, writer, out_dir, ctl, progress, stop_requested, outcome ? *outcome : local);
     writer.close();

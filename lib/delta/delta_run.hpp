@@ -203,6 +203,9 @@ struct RunControl {
     double checkpoint_every_ka = 0.0;
     // Stop at the first package boundary at or after this time (ka) as if asked to.
     double until_ka = INFINITY;
+    // run_scene: also write the VTK series beside the run file (io/vtk_series.hpp); a resumed run
+    // keeps what its file was started with.
+    bool vtk_series = false;
 };
 struct RunOutcome {
     bool stopped = false;           // stopped (asked, or until_ka) before the duration

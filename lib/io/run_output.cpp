@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
@@ -15,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "io/hdf5_util.hpp"
+#include "io/vtk_series.hpp"
 
 static_assert(std::is_same_v<hid_t, std::int64_t>, "RunWriter stores hid_t as int64_t");
 
@@ -221,8 +223,8 @@ std::string xdmf_path_for(const std::string &h5_path) {
     return (has_ext ? h5_path.substr(0, dot) : h5_path) + ".xdmf";
 }
 
-RunWriter::RunWriter(const std::string &h5_path, const RunMetadata &meta)
-    : h5_path_(h5_path), xdmf_path_(xdmf_path_for(h5_path)) {
+RunWriter::RunWriter(const std::string &h5_path, const RunMetadata &meta, bool vtk_series)
+    : h5_path_(h5_path), xdmf_path_(xdmf_path_for(h5_path)), vtk_(vtk_series) {
     if (h5_path.empty()) fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file: empty path");
     if (xdmf_path_ == h5_path_)
         fail(SEDEM_ERR_INVALID_ARGUMENT, "HDF5 run file '", h5_path,
@@ -236,6 +238,7 @@ RunWriter::RunWriter(const std::string &h5_path, const RunMetadata &meta)
     const hid_t f = file.get();
     write_string_attr(c, f, "format", kFormatName);
     write_i32_attr(c, f, "format_version", kFormatVersion);
+    if (vtk_) write_i32_attr(c, f, "vtk_series", 1);
     {
         Handle run = create_group(c, f, "run");
         write_string_attr(c, run.get(), "library_version", meta.library_version);
@@ -289,6 +292,7 @@ RunWriter::RunWriter(const std::string &h5_path, double resume_at_ka)
     Ctx c{h5_path_, SEDEM_ERR_INVALID_ARGUMENT};
     Handle fapl = file_access(c);
     Handle file = c.own(H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, "cannot open for writing");
+    vtk_ = H5Aexists(file.get(), "vtk_series") > 0 && read_scalar_attr<std::int32_t>(c, file.get(), "vtk_series") != 0;
     const std::size_t count = count_snapshots(c, file.get());
     Handle snaps = c.own(H5Gopen2(file.get(), "snapshots", H5P_DEFAULT), H5Gclose, "cannot open /snapshots");
     std::size_t keep = 0;
@@ -315,6 +319,7 @@ RunWriter::RunWriter(const std::string &h5_path, double resume_at_ka)
     snaps.reset();
     c.check(H5Fflush(file.get(), H5F_SCOPE_LOCAL), "cannot flush");
     write_xdmf();
+    if (vtk_) write_vtk_collection();
     file_ = file.release();
 }
 
@@ -434,6 +439,18 @@ void RunWriter::write(const SnapshotData &s, bool interrupted) {
                           !s.deposition_depth_m.empty() || !s.deposition_shoreline_distance_m.empty(),
                           s.strain.has_value(), s.cumulative_strain.has_value()});
     write_xdmf();
+    if (vtk_) {
+        std::filesystem::create_directories(vtk_dir_for(h5_path_));
+        write_vtu(vtk_dir_for(h5_path_) + "/" + snapshots_.back().name + ".vtu", s);
+        write_vtk_collection();
+    }
+}
+
+void RunWriter::write_vtk_collection() const {
+    const std::string dir = base_name(vtk_dir_for(h5_path_));
+    std::vector<std::pair<double, std::string>> entries;
+    for (const auto &e : snapshots_) entries.emplace_back(e.time_ka, dir + "/" + e.name + ".vtu");
+    write_pvd(pvd_path_for(h5_path_), entries);
 }
 
 void RunWriter::write_xdmf() const {

@@ -101,10 +101,13 @@ struct SnapshotData {
 // file, calls from one thread).
 class RunWriter {
 public:
-    RunWriter(const std::string &h5_path, const RunMetadata &meta);
+    // vtk_series: also write the VTK series beside the file (io/vtk_series.hpp): <stem>_vtk/
+    // with one .vtu per snapshot and <stem>.pvd listing them.
+    RunWriter(const std::string &h5_path, const RunMetadata &meta, bool vtk_series = false);
     // Continues an existing run file (a restarted run): keeps its snapshots up to resume_at_ka
     // and drops the later ones and any marked interrupted (written when a run was stopped), which
-    // must come after those kept. The next write() appends after the last one kept.
+    // must come after those kept. The next write() appends after the last one kept; a file with a
+    // VTK series goes on writing it.
     RunWriter(const std::string &h5_path, double resume_at_ka);
     RunWriter(const RunWriter &) = delete;
     RunWriter &operator=(const RunWriter &) = delete;
@@ -121,6 +124,7 @@ public:
     const std::string &xdmf_path() const { return xdmf_path_; }
     std::size_t snapshot_count() const { return snapshots_.size(); }
     std::size_t snapshots_dropped() const { return dropped_; }  // by the resuming constructor
+    bool vtk_series() const { return vtk_; }
 
 private:
     struct Entry {
@@ -130,11 +134,13 @@ private:
         bool deposition_fields, strain, cumulative_strain;
     };
     void write_xdmf() const;
+    void write_vtk_collection() const;  // <stem>.pvd for the snapshots recorded
 
     std::string h5_path_, xdmf_path_;
     std::int64_t file_ = -1;  // hid_t
     std::vector<Entry> snapshots_;
     std::size_t dropped_ = 0;
+    bool vtk_ = false;
 };
 
 // Path of the XDMF file written beside an HDF5 run file: the same path with its extension

@@ -407,6 +407,10 @@ static void test_null_handle_every_function(void **state) {
         ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");
     }
     ASSERT_NULL_HANDLE(sedem_save(NULL, "unused.h5"), "sedem_save");
+    {
+        sedem_run_file *rf = NULL;
+        ASSERT_NULL_HANDLE(sedem_run_file_create(NULL, "unused.h5", 0, &rf), "sedem_run_file_create");
+    }
     ASSERT_NULL_HANDLE(sedem_set_time_step(NULL, 1e-4), "sedem_set_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step(NULL, &d), "sedem_get_time_step");
     ASSERT_NULL_HANDLE(sedem_get_time_step_limit(NULL, &d), "sedem_get_time_step_limit");

@@ -1,11 +1,12 @@
 /* Checkpoint and restart through the C API: a simulator and a scene simulator saved, loaded into a
  * new handle and continued match the originals bit for bit; bad paths and files are refused with a
- * message and no handle. */
+ * message and no handle. Run files written through the C API. */
 #include "capi_test.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include <unistd.h>
 
 static void temp_path(char *buf, size_t n, const char *name) {
@@ -156,11 +157,72 @@ static void test_bad_paths_and_files(void **state) {
     sedem_destroy(sim);
 }
 
+static int exists(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (f) fclose(f);
+    return f != NULL;
+}
+
+/* Run files through the C API: a scene's snapshots at its own times, a plain simulator's at the
+ * host's, the VTK series on request, errors on the file handle. */
+static void test_run_files(void **state) {
+    (void)state;
+    char base[256], h5[300], xdmf[300], pvd[300], vtu[300];
+    snprintf(base, sizeof base, "/tmp/sedem_capi_run_%ld", (long)getpid());
+    snprintf(h5, sizeof h5, "%s.h5", base);
+    snprintf(xdmf, sizeof xdmf, "%s.xdmf", base);
+    snprintf(pvd, sizeof pvd, "%s.pvd", base);
+    snprintf(vtu, sizeof vtu, "%s_vtk/000001.vtu", base);
+    sedem_sim *scene = NULL;
+    ASSERT_OK(NULL, sedem_create_from_scene_text(kScene, "inline.yaml", &scene));
+    sedem_run_file *file = (sedem_run_file *)&file;
+    ASSERT_FAIL(scene, sedem_run_file_create(scene, h5, 0x80u, &file), SEDEM_ERR_INVALID_ARGUMENT, "flags");
+    assert_null(file);
+    ASSERT_FAIL(scene, sedem_run_file_create(scene, "/nonexistent/dir/run.h5", 0, &file), SEDEM_ERR_INVALID_ARGUMENT,
+                "/nonexistent/dir/run.h5");
+    ASSERT_OK(scene, sedem_run_file_create(scene, h5, SEDEM_RUN_FILE_VTK_SERIES, &file));
+    assert_non_null(file);
+    assert_string_equal(sedem_run_file_last_error(file), "");
+    ASSERT_OK(scene, sedem_scene_run_until(scene, 15.0));
+    assert_int_equal(sedem_run_file_write(file, scene, NAN, NAN), SEDEM_OK);
+    ASSERT_OK(scene, sedem_scene_run_until(scene, 25.0));
+    assert_int_equal(sedem_run_file_write(file, scene, NAN, NAN), SEDEM_OK);
+    /* Back in time: refused, the file as it was. */
+    assert_int_equal(sedem_run_file_write(file, scene, 10.0, NAN), SEDEM_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(sedem_run_file_last_error(file), "time"));
+    assert_int_equal(sedem_run_file_write(file, NULL, NAN, NAN), SEDEM_ERR_NULL_ARGUMENT);
+    size_t count = 0;
+    assert_int_equal(sedem_run_file_get_snapshot_count(file, &count), SEDEM_OK);
+    assert_int_equal(count, 2);
+    /* A plain simulator in the same file needs the time and sea level from the host. */
+    sedem_sim *plain = rotating_pile();
+    assert_int_equal(sedem_run_file_write(file, plain, NAN, 0.0), SEDEM_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(sedem_run_file_last_error(file), "finite time_ka"));
+    assert_int_equal(sedem_run_file_write(file, plain, 30.0, 0.0), SEDEM_OK);
+    assert_int_equal(sedem_run_file_close(file), SEDEM_OK);
+    assert_int_equal(sedem_run_file_close(NULL), SEDEM_OK);
+    assert_true(exists(h5) && exists(xdmf) && exists(pvd) && exists(vtu));
+    assert_int_equal(sedem_run_file_write(NULL, scene, NAN, NAN), SEDEM_ERR_NULL_ARGUMENT);
+    assert_int_equal(sedem_run_file_get_snapshot_count(NULL, &count), SEDEM_ERR_NULL_ARGUMENT);
+    sedem_destroy(plain);
+    sedem_destroy(scene);
+    remove(h5);
+    remove(xdmf);
+    remove(pvd);
+    for (int k = 0; k < 3; ++k) {
+        snprintf(vtu, sizeof vtu, "%s_vtk/%06d.vtu", base, k);
+        remove(vtu);
+    }
+    snprintf(vtu, sizeof vtu, "%s_vtk", base);
+    remove(vtu);
+}
+
 int capi_run_checkpoint(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_simulator_continues_bitwise),
         cmocka_unit_test(test_scene_continues_bitwise),
         cmocka_unit_test(test_bad_paths_and_files),
+        cmocka_unit_test(test_run_files),
     };
     return cmocka_run_group_tests_name("checkpoint", tests, NULL, NULL);
 }

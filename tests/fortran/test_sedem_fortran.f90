@@ -3,7 +3,7 @@
 ! profile and front, the analysis procedures, and error paths (status and last_error).
 program test_sedem_fortran
   use, intrinsic :: iso_c_binding
-  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan, ieee_value, ieee_quiet_nan
   use sedem
   implicit none
 
@@ -255,6 +255,7 @@ contains
 
   subroutine test_scene()
     type(sedem_simulation) :: sim, missing, loaded
+    type(c_ptr) :: run_file
     type(sedem_front) :: front
     type(sedem_front_options) :: fo
     type(sedem_area_balance) :: ab
@@ -336,6 +337,18 @@ contains
     call check_status(sim%scene_area_balance(ab), SEDEM_OK, 'scene_area_balance')
     call check(ab%packages > 0 .and. abs(ab%placed_m2 + ab%unplaced_m2 + ab%carried_m2 - ab%supplied_m2) <= &
                1e-9_c_double * ab%supplied_m2, 'area balance adds up')
+    ! A run file written through the C API.
+    call check_status(sedem_run_file_create(sim%handle, 'fortran_run.h5' // c_null_char, SEDEM_RUN_FILE_VTK_SERIES, &
+                      run_file), SEDEM_OK, 'run_file_create')
+    call check_status(sedem_run_file_write(run_file, sim%handle, ieee_value(1.0_c_double, ieee_quiet_nan), &
+                      ieee_value(1.0_c_double, ieee_quiet_nan)), SEDEM_OK, 'run_file_write')
+    call check_status(sedem_run_file_write(run_file, sim%handle, 1.0_c_double, 0.0_c_double), &
+                      SEDEM_ERR_INVALID_ARGUMENT, 'run_file_write back in time')
+    call check(index(sedem_run_file_last_error(run_file), 'time') > 0, 'run file message: ' // &
+               sedem_run_file_last_error(run_file))
+    call check_status(sedem_run_file_get_snapshot_count(run_file, n), SEDEM_OK, 'run_file_get_snapshot_count')
+    call check(n == 1, 'one snapshot written')
+    call check_status(sedem_run_file_close(run_file), SEDEM_OK, 'run_file_close')
     ! Checkpoint and restart: the loaded scene continues exactly as the saved one.
     call check_status(sim%save('fortran_checkpoint.h5'), SEDEM_OK, 'save')
     call check_status(sim%scene_run_until(40.0_c_double), SEDEM_OK, 'run the original on')

@@ -37,6 +37,15 @@ if(SEDEM_IO_PYTHON AND _sedem_io_py_rc EQUAL 0)
   add_test(NAME io_fidelity_pytest
            COMMAND ${SEDEM_IO_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/test_fidelity.py)
   set_tests_properties(io_fidelity_pytest PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  execute_process(COMMAND ${SEDEM_IO_PYTHON} -c "import meshio" RESULT_VARIABLE _sedem_io_meshio OUTPUT_QUIET ERROR_QUIET)
+  if(_sedem_io_meshio EQUAL 0)
+    add_test(NAME io_vtk_series_meshio
+             COMMAND ${SEDEM_IO_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_vtk_series.py)
+    set_tests_properties(io_vtk_series_meshio PROPERTIES FIXTURES_REQUIRED io_sample TIMEOUT 120
+                         ENVIRONMENT "SEDEM_RUN_H5=${SEDEM_IO_SAMPLE};PYTHONDONTWRITEBYTECODE=1")
+  else()
+    message(STATUS "io: no meshio in ${SEDEM_IO_PYTHON}; tests/io/test_vtk_series.py not registered")
+  endif()
 else()
   message(STATUS "io: no Python with numpy, matplotlib, h5py and pytest; tools/test_plot_delta.py not registered")
 endif()

@@ -1,6 +1,7 @@
 // Writes a small run file (and its XDMF) with lib/io, for the cross-language checks in
 // tests/io/CMakeLists.txt: tools/plot_delta.py and, when installed, ParaView must read it.
-// usage: write_sample_run OUT.h5   (snapshots at 0, 100, 200 ka with 0, 30, 60 discs)
+// usage: write_sample_run OUT.h5   (snapshots at 0, 100, 200 ka with 0, 30, 60 discs; the XDMF
+// index and the VTK series beside it)
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -21,7 +22,7 @@ int main(int argc, char **argv) {
         m.model_seconds_per_ka = 79.49;
         m.packet_ka = 40.0;
         m.duration_ka = 200.0;
-        sedem::io::RunWriter w(argv[1], m);
+        sedem::io::RunWriter w(argv[1], m, true);  // with the VTK series
         for (int k = 0; k < 3; ++k) {
             sedem::io::SnapshotData s;
             s.time_ka = 100.0 * k;

@@ -1,6 +1,7 @@
 """Scenes and the analysis calls: a small delta run to a time, its surface profile and front, and
 the analysis functions on arrays with known answers."""
 import math
+import os
 
 import numpy as np
 import pytest
@@ -299,3 +300,76 @@ def test_checkpoint_errors(tmp_path):
     s = sedem.Scene.from_text(SCENE, name="inline.yaml")
     with pytest.raises(sedem.InvalidArgumentError, match="cannot create"):
         s.save(tmp_path / "no" / "dir" / "x.h5")
+
+
+def _same_groups(a, b, where=""):
+    """Every dataset and attribute below two HDF5 groups equal (NaN equal to NaN)."""
+    assert sorted(a.keys()) == sorted(b.keys()), where
+    assert sorted(a.attrs.keys()) == sorted(b.attrs.keys()), where
+    for k in a.attrs:
+        assert np.array_equal(a.attrs[k], b.attrs[k], equal_nan=a.attrs[k].dtype.kind == "f"
+                              if hasattr(a.attrs[k], "dtype") else False), f"{where}@{k}"
+    for k in a:
+        if hasattr(a[k], "keys"):
+            _same_groups(a[k], b[k], f"{where}/{k}")
+        else:
+            x, y = a[k][()], b[k][()]
+            assert np.array_equal(x, y, equal_nan=getattr(x, "dtype", None) is not None and x.dtype.kind == "f"), \
+                f"{where}/{k}"
+
+
+def test_run_file_is_what_the_command_line_writes(tmp_path):
+    """A host writing a run file through the C API at the scene's output times gets the snapshots
+    `sedem run` writes, dataset for dataset (outputs between package times, where both see the
+    same state), and the VTK series beside it."""
+    import subprocess
+
+    h5py = pytest.importorskip("h5py")
+    cli = os.environ.get("SEDEM_CLI")
+    if not cli or not os.path.exists(cli):
+        pytest.skip("SEDEM_CLI does not name the sedem command")
+    text = SCENE.replace("output_ka: [20, 40]", "output_ka: [15, 25, 40]")
+    path = tmp_path / "scene.yaml"
+    path.write_text(text)
+    subprocess.run([cli, "run", str(path), "--out", str(tmp_path / "cli"), "--quiet", "--threads", "1"],
+                   check=True, capture_output=True)
+    s = sedem.Scene.from_file(path)
+    with sedem.RunFile(tmp_path / "api.h5", s, vtk_series=True) as f:
+        for t in (15.0, 25.0, 40.0):
+            s.run_until(t)
+            f.write()
+        assert f.snapshot_count == 3
+    with h5py.File(tmp_path / "cli" / "run.h5", "r") as a, h5py.File(tmp_path / "api.h5", "r") as b:
+        assert a["run"].attrs["scene_path"] == b["run"].attrs["scene_path"]
+        assert a["run/scene_text"][()] == b["run/scene_text"][()]
+        _same_groups(a["snapshots"], b["snapshots"], "snapshots")
+    assert (tmp_path / "api.xdmf").exists() and (tmp_path / "api.pvd").exists()
+    assert sorted(p.name for p in (tmp_path / "api_vtk").iterdir()) == ["000000.vtu", "000001.vtu", "000002.vtu"]
+
+
+def test_run_file_of_a_plain_simulator_and_errors(tmp_path):
+    h5py = pytest.importorskip("h5py")
+    sim = sedem.Simulation(effects=["viscous_damping"], viscous_damping=1.0, domain_min=(-5, -5), domain_max=(5, 5))
+    m = sim.add_material(density=2000, normal_stiffness=1e6, shear_stiffness=2e5, friction=0.5)
+    sim.add_polyline(sim.add_body(0.5), [(-4, 0), (4, 0)])
+    sim.add_discs([(0.0, 0.5), (0.3, 0.5)], radius=0.1, material=m)
+    f = sedem.RunFile(tmp_path / "plain.h5", sim)
+    with pytest.raises(sedem.InvalidArgumentError, match="finite time_ka"):
+        f.write()
+    f.write(time_ka=1.0, sea_level_m=0.0)
+    sim.step(100)
+    f.write(time_ka=2.0, sea_level_m=0.5)
+    with pytest.raises(sedem.InvalidArgumentError, match="time"):
+        f.write(time_ka=1.5, sea_level_m=0.5)   # earlier than the last snapshot
+    assert f.snapshot_count == 2
+    f.close()
+    f.close()
+    with pytest.raises(ValueError, match="closed"):
+        f.write(time_ka=3.0, sea_level_m=0.0)
+    with h5py.File(tmp_path / "plain.h5", "r") as h:
+        g = h["snapshots/000001"]
+        assert g.attrs["time_ka"] == 2.0 and g.attrs["step"] == 100
+        assert np.array_equal(g["x"][()], sim.positions[:, 0])
+        assert np.all(np.isnan(g["deposition_time_ka"][()]))
+    with pytest.raises(sedem.InvalidArgumentError, match="cannot create"):
+        sedem.RunFile(tmp_path / "no" / "dir" / "x.h5", sim)

@@ -1,7 +1,7 @@
 // The `sedem` command: run a delta scene and write its HDF5 output, or calibrate a scene's
 // material.
 //
-//   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
+//   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA] [--vtk]
 //                                                                 (no scene: the built-in demo)
 //   sedem resume DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
 //   sedem analyse RUN.h5 [--csv FILE] [--no-write]
@@ -401,6 +401,8 @@ int main(int argc, char **argv) {
         ->check(CLI::NonNegativeNumber);
     run_cmd->add_option("--until", until_ka, "Stop at this geological time (ka), with a checkpoint to resume from")
         ->check(CLI::NonNegativeNumber);
+    bool vtk = false;
+    run_cmd->add_flag("--vtk", vtk, "Also write a VTK series (DIR/run_vtk/*.vtu, DIR/run.pvd) that meshio and ParaView read");
 
     auto *resume_cmd = app.add_subcommand("resume", "Continue a stopped run from DIR/checkpoint.h5, appending to DIR/run.h5");
     std::string resume_dir;
@@ -558,6 +560,7 @@ int main(int argc, char **argv) {
         sedem::delta::RunControl ctl;
         ctl.checkpoint_every_ka = checkpoint_every;
         ctl.until_ka = until_ka;
+        ctl.vtk_series = vtk;
         sedem::delta::RunOutcome outcome;
         auto stop = [] { return g_stop.load(); };
         std::unique_ptr<sedem::delta::DeltaRun> run;

@@ -25,14 +25,14 @@ from .constants import (Accuracy, DiscRecord, Effect, FailureFlag, Field, FrontF
 from .errors import (BufferTooSmallError, EffectOffError, InstabilityError, InternalError,
                      InvalidArgumentError, NullArgumentError, OutOfMemoryError, SedemError,
                      UnknownIdError, UnstableTimeStepError, WrongOrderError)
-from .simulation import AreaBalance, BodyPose, Diagnostics, Instability, PackageResult, Scene, Simulation, load
+from .simulation import AreaBalance, BodyPose, Diagnostics, Instability, PackageResult, RunFile, Scene, Simulation, load
 
 __version__ = capi.version_string()
 #: ABI version of the loaded libsedem (the SONAME's number).
 abi_version = capi.abi_version()
 
 __all__ = [
-    "Simulation", "Scene", "load", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance", "Front",
+    "Simulation", "Scene", "load", "RunFile", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance", "Front",
     "Failure", "surface_profile", "surface_profile_of", "measure_front", "measure_failure_depth",
     "strain_between", "strain_grid", "classify_trajectory", "calibrate_repose", "calibrate_biaxial", "Accuracy", "DiscRecord", "Effect",
     "FailureFlag", "Field", "FrontFlag", "InstabilityCause", "Placement",

@@ -17,7 +17,7 @@ from ._convert import (fill_struct, float_array, id_array, per_disc, struct_dict
 from .constants import (Effect, Field, InstabilityCause, accuracy_value, disc_record_value, effect_flags,
                         field_value, placement_value)
 
-__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance", "load"]
+__all__ = ["Simulation", "Scene", "Diagnostics", "Instability", "BodyPose", "PackageResult", "AreaBalance", "load", "RunFile"]
 
 
 @dataclass(frozen=True)
@@ -674,3 +674,56 @@ def load(path):
     except WrongOrderError:
         return Simulation._adopt(handle)
     return Scene._adopt(handle)
+
+
+class RunFile:
+    """A run file (HDF5 + XDMF, docs/output-format.md) written through the C API, as
+    ``sedem run`` writes it: ``RunFile(path, sim, vtk_series=False)`` creates (truncates) it with
+    the metadata of ``sim`` (a scene's text, seed and schedule, or none for a plain simulator);
+    :meth:`write` appends a snapshot of a simulator as it is now. With ``vtk_series`` the writer
+    also keeps a VTK series beside it (``<stem>_vtk/*.vtu`` and ``<stem>.pvd``). Close it with
+    :meth:`close` or a ``with`` block."""
+
+    def __init__(self, path, sim, vtk_series=False):
+        flags = capi.RUN_FILE_VTK_SERIES if vtk_series else 0
+        self._sim = sim
+        self._f = capi.run_file_create(sim.handle, text("path", os.fspath(path)), flags)
+
+    def write(self, sim=None, time_ka=None, sea_level_m=None):
+        """Append a snapshot of ``sim`` (default: the one the file was made with). A scene is
+        recorded at its own time and sea level unless given; a plain simulator needs both (ka, m)."""
+        sim = self._sim if sim is None else sim
+        capi.run_file_write(self._live(), sim.handle, float("nan") if time_ka is None else float(time_ka),
+                            float("nan") if sea_level_m is None else float(sea_level_m))
+
+    @property
+    def snapshot_count(self):
+        """Snapshots written so far."""
+        return capi.run_file_get_snapshot_count(self._live())
+
+    def close(self):
+        """Close the file (idempotent)."""
+        f, self._f = self._f, None
+        if f is not None:
+            capi.run_file_close(f)
+
+    @property
+    def closed(self):
+        return self._f is None
+
+    def _live(self):
+        if self._f is None:
+            raise ValueError("the RunFile is closed")
+        return self._f
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
