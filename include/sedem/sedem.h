@@ -515,7 +515,11 @@ SEDEM_API sedem_status sedem_create_from_scene_file(const char *path, sedem_sim 
 SEDEM_API sedem_status sedem_create_from_scene_text(const char *yaml, const char *name, sedem_sim **sim);
 
 /* Run the scene's schedule up to geological time t_ka (ka; not beyond the scene's duration, not
- * before the current time). SEDEM_ERR_WRONG_ORDER on a simulator not made from a scene. */
+ * before the current time). SEDEM_ERR_WRONG_ORDER on a simulator not made from a scene. The model
+ * clock lands exactly on the scene's events (packages, outputs, strain windows, slip-rate changes,
+ * the end); a t_ka between them is reached on the step grid, the clock up to one step short (the
+ * scene's time is t_ka exactly), so a run cut into calls at any times takes the same steps as one
+ * run in a single call, bit for bit: a host's coupling interval does not change the physics. */
 SEDEM_API sedem_status sedem_scene_run_until(sedem_sim *sim, double t_ka);
 
 /* Geological time now (ka), and sea level now (m). */

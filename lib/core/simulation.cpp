@@ -1291,6 +1291,28 @@ void Simulation::advance(double duration) {
     time_ = target;  // land exactly, whatever the rounding of the sum
 }
 
+void Simulation::advance_to(double target, bool land) {
+    if (!finite(target) || target < time_)
+        fail(SEDEM_ERR_INVALID_ARGUMENT, "advance_to: target time (s) must be finite and >= the current time ", time_,
+             ", got ", target);
+    if (target == time_) return;
+    if (p_.size() == 0 && dt_explicit_ == 0) {
+        fail(SEDEM_ERR_WRONG_ORDER, "no discs and no explicit time step: nothing defines a step length");
+    }
+    const double dt = p_.size() > 0 ? time_step() : dt_explicit_;
+    if (!((target - time_) / dt < 1.8e19)) fail(SEDEM_ERR_INVALID_ARGUMENT, "advance_to: ", target - time_, " s is too many steps of ", dt, " s");
+    // The whole steps, counted as the steps accumulate the clock (time += dt each), so that the
+    // decision to take a step depends only on the clock and the target, never on where a
+    // previous call stopped.
+    std::uint64_t n = 0;
+    for (double t = time_; t + dt <= target; t += dt) ++n;
+    run(n, dt);
+    if (!land) return;
+    const double rest = target - time_;
+    if (rest > 1e-9 * dt) run(1, rest);
+    time_ = target;
+}
+
 // ---------------------------------------------------------------------------------------------
 Diagnostics Simulation::diagnostics() const {
     if (!lists_valid_ && p_.size() > 0) const_cast<Simulation *>(this)->rebuild();

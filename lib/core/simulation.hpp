@@ -126,6 +126,12 @@ public:
     double time_step_for_mass(double m_min) const;
     void step(std::uint64_t n);
     void advance(double duration);
+    // Advance to model time target (s, >= time()) on the step grid: whole steps while one more
+    // ends at or before target, then, with land, one short step to end exactly at target.
+    // Without land the clock stops up to one step short of target, and a later call goes on from
+    // there on the same grid: stopping at arbitrary times (a host's coupling times) then takes
+    // exactly the steps of a run that does not stop.
+    void advance_to(double target, bool land);
     double time() const { return time_; }
     std::uint64_t step_count() const { return steps_; }
     std::uint64_t rebuild_count() const { return rebuilds_; }  // neighbour-list rebuilds so far

@@ -336,11 +336,11 @@ void DeltaRun::set_motion(bool moving, double t_ka) {
     }
 }
 
-void DeltaRun::advance_motion(double from_ka, double to_ka) {
+void DeltaRun::advance_motion(double from_ka, double to_ka, bool land) {
     if (to_ka - from_ka <= kEps) return;
     settling_ = false;
     set_motion(true, from_ka);  // the caller stops at every rate change, so the rate is constant here
-    sim_->advance((to_ka - from_ka) * spec_.time.model_seconds_per_ka);
+    sim_->advance_to(std::max(sim_->time(), model_time_at(to_ka)), land);
 }
 
 namespace {
@@ -499,22 +499,30 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
             place_package(next_package_++);
             settling_ = true;
             set_motion(false, t_ka_);
-            if (spec_.time.settle_model_seconds > 0) sim_->advance(spec_.time.settle_model_seconds);
+            if (spec_.time.settle_model_seconds > 0) sim_->advance_to(sim_->time() + spec_.time.settle_model_seconds, true);
+            base_model_s_ = sim_->time();
+            base_ka_ = t_ka_;
             if (sim_->effects() & effect::bonds) bond_after_settle();
             if (cumulative_) update_cumulative_strain();
             continue;
         }
         if (t_ka_ >= t_end - kEps) break;
-        // Next event: package, output, slip-rate change, or the end.
-        double t_next = std::min(t_end, next_package_ * interval);
+        // Next event of the scene: package, output, strain window, slip-rate change, or its end.
+        // The clock lands on events exactly; a caller's own t_end between them is reached on the
+        // step grid (geological time is then exactly t_end, the clock up to a step short), so
+        // cutting a run into calls at any times takes the same steps (a host's coupling interval
+        // does not change the physics).
+        double t_event = std::min(duration, next_package_ * interval);
         for (double o : spec_.time.output_ka) {
-            if (o > t_ka_ + kEps) t_next = std::min(t_next, o);
-            if (strain_tracking_ && o - window > t_ka_ + kEps) t_next = std::min(t_next, o - window);
+            if (o > t_ka_ + kEps) t_event = std::min(t_event, o);
+            if (strain_tracking_ && o - window > t_ka_ + kEps) t_event = std::min(t_event, o - window);
         }
         if (fault_body_ >= 0)
             for (const auto &pc : spec_.fault.slip_rate)
-                if (pc.from_ka > t_ka_ + kEps) t_next = std::min(t_next, pc.from_ka);
-        advance_motion(t_ka_, t_next);
+                if (pc.from_ka > t_ka_ + kEps) t_event = std::min(t_event, pc.from_ka);
+        const bool land = t_event <= t_end + kEps;
+        const double t_next = land ? t_event : t_end;
+        advance_motion(t_ka_, t_next, land);
         t_ka_ = t_next;
     }
 }
@@ -630,6 +638,8 @@ io::SnapshotData DeltaRun::snapshot() const {
 void DeltaRun::walk(StateArchive &a) {
     a.value("run/time_ka", t_ka_);
     a.value("run/next_package", next_package_);
+    a.value("run/base_model_time_s", base_model_s_);
+    a.value("run/base_time_ka", base_ka_);
     a.value("run/settling", settling_);
     a.value("run/sea_level_held", sea_level_held_);
     a.value("run/sea_level_held_m", sea_level_held_m_);

@@ -146,7 +146,11 @@ private:
     // discs of its material it touches; lithification bonds the discs that came of age.
     void bond_after_settle();
     void set_motion(bool moving, double t_ka);
-    void advance_motion(double from_ka, double to_ka);
+    // Boundaries moving from from_ka to to_ka; land: the clock ends exactly at to_ka's model time
+    // (a scene event), else on the step grid up to one step short (a host's time).
+    void advance_motion(double from_ka, double to_ka, bool land);
+    // Model time (s) at geological time t_ka (>= the last package's) while the boundaries move.
+    double model_time_at(double t_ka) const { return base_model_s_ + (t_ka - base_ka_) * spec_.time.model_seconds_per_ka; }
     void capture_strain_reference();
     void update_cumulative_strain();
     // Ids and (x, z) centres of every disc, ascending id order: the state the strain analyses take.
@@ -177,6 +181,10 @@ private:
     deposition::RadiusSampler radius_;
     std::mt19937_64 rng_;
     double t_ka_ = 0.0;
+    // The model time at which the boundaries last started moving (after a settle pause) and its
+    // geological time: model times of later events are computed from them, not summed step by
+    // step, so they are the same however the run was cut into calls.
+    double base_model_s_ = 0.0, base_ka_ = 0.0;
     int next_package_ = 0;
     bool settling_ = false;
     double debt_ = 0.0, supplied_ = 0.0, placed_ = 0.0, unplaced_ = 0.0;

@@ -80,11 +80,42 @@ TEST(DeltaRun, FaultDisplacementPerKa) {
     scene::SceneSpec s = small_fault_scene();
     s.supply.area_per_ka = 0.0;  // kinematics only
     DeltaRun run(s);
-    run.run_until(25.0);
+    run.run_until(30.0);  // an output time: the clock lands on it exactly
     double dx, dz;
     hanging_wall_offset(run, dx, dz);
-    EXPECT_NEAR(dx / 25.0, 1.000, 1e-9);
-    EXPECT_NEAR(dz / 25.0, -1.732050808, 1e-9);
+    EXPECT_NEAR(dx / 30.0, 1.000, 1e-9);
+    EXPECT_NEAR(dz / 30.0, -1.732050808, 1e-9);
+    // At a caller's time between events the clock stops on the step grid, up to one step short.
+    run.run_until(35.0);
+    hanging_wall_offset(run, dx, dz);
+    const double dt_ka = run.simulation().time_step() / s.time.model_seconds_per_ka;
+    EXPECT_LE(dx, 35.0 * 1.000 + 1e-9);
+    EXPECT_GT(dx, (35.0 - dt_ka) * 1.000 - 1e-9);
+    EXPECT_DOUBLE_EQ(run.time_ka(), 35.0);
+}
+
+// A host that cuts a run into calls ending at arbitrary times (its coupling interval) gets the run
+// it would have had in one call, bit for bit, on one thread and on two.
+TEST(DeltaRun, HostTimeSlicingLeavesTheRunUnchanged) {
+    for (int threads : {1, 2}) {
+        SCOPED_TRACE(threads);
+        scene::SceneSpec s = small_fault_scene();
+        s.threads = threads;
+        s.supply.area_per_ka = 3000.0;
+        s.supply.radius.min = 10.0;
+        s.supply.radius.max = 15.0;
+        s.effects.push_back("strain_tracking");
+        DeltaRun straight(s), sliced(s);
+        straight.run_until(60.0);
+        for (double t : {0.0, 3.3333, 7.1, 10.0, 12.345, 29.999, 30.0, 30.0001, 41.0, 59.5, 60.0}) sliced.run_until(t);
+        ASSERT_GT(straight.simulation().disc_count(), 300u);
+        const ParticleStore &a = straight.simulation().particles(), &b = sliced.simulation().particles();
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(straight.simulation().step_count(), sliced.simulation().step_count());
+        EXPECT_EQ(straight.simulation().time(), sliced.simulation().time());
+        EXPECT_TRUE(a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.id == b.id);
+        EXPECT_EQ(straight.area_placed_m2(), sliced.area_placed_m2());
+    }
 }
 
 // Slip-rate changes take effect exactly at their time; settle pauses add no slip.
@@ -100,9 +131,9 @@ TEST(DeltaRun, SlipRateChangesAtItsTime) {
     EXPECT_NEAR(dx, 25.0 * 2.0 * 0.5, 1e-9);
     EXPECT_DOUBLE_EQ(run.slip_rate_at(24.999), 2.0);
     EXPECT_DOUBLE_EQ(run.slip_rate_at(25.0), 4.0);
-    run.run_until(35.0);
+    run.run_until(40.0);
     hanging_wall_offset(run, dx, dz);
-    EXPECT_NEAR(dx, (25.0 * 2.0 + 10.0 * 4.0) * 0.5, 1e-9);
+    EXPECT_NEAR(dx, (25.0 * 2.0 + 15.0 * 4.0) * 0.5, 1e-9);
 }
 
 // A host sets the slip rate (basement motion from a basin model): from then on the fault slips at

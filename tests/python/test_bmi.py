@@ -374,3 +374,21 @@ def test_initialize_from_checkpoint(scene_file, tmp_path):
     sim.save(tmp_path / "plain.h5")
     with pytest.raises(sedem.InvalidArgumentError, match="not of a scene"):
         BmiSedem().initialize(str(tmp_path / "plain.h5"))
+
+
+def test_coupling_interval_does_not_change_the_run(scene_file):
+    """A host stepping at its own odd times ends with the run of one stepping at package times,
+    bit for bit (the mechanical clock stays on its step grid)."""
+    a, b = BmiSedem(), BmiSedem()
+    a.initialize(scene_file)
+    b.initialize(scene_file)
+    while a.get_current_time() < a.get_end_time():
+        a.update()
+    for t in (1234.5, 9999.0, 10000.0, 17777.7, 25000.1, 33333.3, 40000.0):
+        b.update_until(t)
+    assert b.get_current_time() == a.get_current_time() == 40000.0
+    assert np.array_equal(a.scene.positions, b.scene.positions)
+    assert np.array_equal(a.scene.velocities, b.scene.velocities)
+    assert a.scene.step_count == b.scene.step_count
+    a.finalize()
+    b.finalize()
