@@ -296,6 +296,7 @@ void DeltaRun::set_sea_level(double z) {
 void DeltaRun::set_supply_rate(double a) {
     if (!std::isfinite(a) || a < 0) fail(SEDEM_ERR_INVALID_ARGUMENT, "supply rate (m^2 of disc area per ka) must be finite and >= 0, got ", a);
     spec_.supply.area_per_ka = a;
+    supply_held_ = true;
 }
 
 void DeltaRun::set_slip_rate(double r) {
@@ -525,6 +526,14 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
         advance_motion(t_ka_, t_next, land);
         t_ka_ = t_next;
     }
+    if (supply_held_ && !final_supply_counted_ && t_ka_ >= duration - kEps) {
+        // No package follows the last interval: its supply at the host's rate is owed, not lost.
+        const double last = next_package_ > 0 ? (next_package_ - 1) * interval : 0.0;
+        const double area = spec_.supply.area_per_ka * std::max(0.0, duration - last);
+        supplied_ += area;
+        debt_ += area;
+        final_supply_counted_ = true;
+    }
 }
 
 io::SnapshotData DeltaRun::snapshot() const {
@@ -643,6 +652,8 @@ void DeltaRun::walk(StateArchive &a) {
     a.value("run/settling", settling_);
     a.value("run/sea_level_held", sea_level_held_);
     a.value("run/sea_level_held_m", sea_level_held_m_);
+    a.value("run/supply_held", supply_held_);
+    a.value("run/final_supply_counted", final_supply_counted_);
     a.value("run/area_carried_m2", debt_);
     a.value("run/area_supplied_m2", supplied_);
     a.value("run/area_placed_m2", placed_);

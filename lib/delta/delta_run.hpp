@@ -82,6 +82,9 @@ public:
     // current time on, sea level is held at sea_level_m (the scene's initial value and rate no
     // longer apply) and packages carry supply_rate_m2_per_ka x interval of disc area. Each can be
     // set again at any time. The scene text stored with the run stays as it was read.
+    // A rate a host sets reaches the deposit with the next package; the one in force over the
+    // last interval, which no package follows, is counted supplied and carried when the run
+    // reaches its duration (area_carried_m2), so the balance loses none of the host's supply.
     void set_sea_level(double sea_level_m);
     void set_supply_rate(double area_m2_per_ka);
     double supply_rate() const { return spec_.supply.area_per_ka; }
@@ -163,6 +166,8 @@ private:
         std::vector<double> xz;
     };
     bool sea_level_held_ = false;
+    bool supply_held_ = false;          // a host set the supply rate
+    bool final_supply_counted_ = false; // the last interval's supply, at the duration
     double sea_level_held_m_ = 0.0;
     bool strain_tracking_ = false;
     AnalysisSettings analysis_;

@@ -227,6 +227,31 @@ TEST(DeltaRun, AreaBalanceAndRecords) {
     }
 }
 
+// A host's supply of the last interval, which no package follows, is carried and reported, not
+// dropped: supplied = placed + unplaced + carried, and supplied holds every rate the host set.
+TEST(DeltaRun, HostSupplyOfTheLastIntervalIsCarried) {
+    const scene::SceneSpec s = small_fault_scene();  // packages every 10 ka to 60 ka
+    DeltaRun run(s);
+    run.run_until(0.0);  // the scene's first package, at its own rate (1000 m^2/ka)
+    double host_total = 0.0;
+    for (int k = 1; k <= 6; ++k) {
+        const double rate = 500.0 * k;  // m^2/ka over [10(k-1), 10k] ka
+        run.set_supply_rate(rate);
+        host_total += rate * 10.0;
+        run.run_until(10.0 * k);
+    }
+    EXPECT_NEAR(run.area_supplied_m2(), 1000.0 * 10.0 + host_total, 1e-6);
+    EXPECT_NEAR(run.area_placed_m2() + run.area_unplaced_m2() + run.area_carried_m2(), run.area_supplied_m2(), 1e-6);
+    // The last rate's 30,000 m^2 is carried, less the overshoot of the last package placed.
+    EXPECT_GT(run.area_carried_m2(), 3000.0 * 10.0 - M_PI * 30.0 * 30.0);
+    run.run_until(60.0);  // counted once
+    EXPECT_NEAR(run.area_supplied_m2(), 1000.0 * 10.0 + host_total, 1e-6);
+    // A scene without a host's rate supplies rate x duration, as before.
+    DeltaRun plain(s);
+    plain.run_until(60.0);
+    EXPECT_NEAR(plain.area_supplied_m2(), 60.0 * 1000.0, 1e-6);
+}
+
 TEST(DeltaRun, SameSeedSameRun) {
     const scene::SceneSpec s = small_fault_scene();
     DeltaRun a(s), b(s);
