@@ -354,12 +354,8 @@ bool is_hdf5_file(const char *path) {
 int bmi_initialize(Bmi *self, const char *config_file) {
     return call(self, "initialize", [&] {
         if (!config_file) throw Failure("config_file is NULL (expected the path of a scene file or a checkpoint)");
-        if (!data_of(self)) self->data = new Data();
-        Data *d = data_of(self);
-        if (d->m.sim) {
-            sedem_destroy(d->m.sim);
-            d->m = Model{};
-        }
+        // The new model is built whole before it replaces a running one: a failed initialize
+        // leaves the caller's object as it was (running, or unbound with nothing allocated).
         Model m;
         // A checkpoint (sedem_save of the component's simulator) continues a run; anything else
         // is read as a scene file.
@@ -413,7 +409,11 @@ int bmi_initialize(Bmi *self, const char *config_file) {
             sedem_destroy(m.sim);
             throw;
         }
+        if (!data_of(self)) self->data = new Data();
+        Data *d = data_of(self);
+        sedem_destroy(d->m.sim);  // the model it replaces (NULL: none)
         d->m = std::move(m);
+        d->error.clear();
     });
 }
 

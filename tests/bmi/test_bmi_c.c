@@ -363,6 +363,27 @@ static void test_initialize_from_checkpoint(void **state) {
     remove(path);
 }
 
+/* A failed initialize leaves a running model running and an unbound one unbound (nothing
+ * allocated); a successful one replaces the running model. */
+static void test_failed_initialize_keeps_the_model(void **state) {
+    (void)state;
+    Bmi m;
+    register_bmi_sedem(&m);
+    FAILS(m.initialize(&m, "/nonexistent/scene.yaml"), "/nonexistent/scene.yaml");
+    assert_null(m.data);
+    OK(m.initialize(&m, scene_path));
+    OK(m.update(&m));
+    FAILS(m.initialize(&m, "/nonexistent/scene.yaml"), "/nonexistent/scene.yaml");
+    double now = 0;
+    OK(m.get_current_time(&m, &now));
+    assert_true(now == 10000.0);
+    OK(m.update(&m));
+    OK(m.initialize(&m, scene_path)); /* replaces it: back at the start */
+    OK(m.get_current_time(&m, &now));
+    assert_true(now == 0.0);
+    OK(m.finalize(&m));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_function_is_set),
@@ -370,6 +391,7 @@ int main(void) {
         cmocka_unit_test(test_variables_inputs_and_outputs),
         cmocka_unit_test(test_basement_motion),
         cmocka_unit_test(test_initialize_from_checkpoint),
+        cmocka_unit_test(test_failed_initialize_keeps_the_model),
     };
     return cmocka_run_group_tests_name("bmi_c", tests, write_scene, remove_scene);
 }

@@ -392,3 +392,16 @@ def test_coupling_interval_does_not_change_the_run(scene_file):
     assert a.scene.step_count == b.scene.step_count
     a.finalize()
     b.finalize()
+
+
+def test_failed_initialize_keeps_the_running_model(scene_file):
+    b = BmiSedem()
+    b.initialize(scene_file)
+    b.update()
+    with pytest.raises(sedem.InvalidArgumentError):
+        b.initialize(scene_file + ".missing")
+    assert b.get_current_time() == 10000.0
+    b.update()
+    b.initialize(scene_file)
+    assert b.get_current_time() == 0.0
+    b.finalize()

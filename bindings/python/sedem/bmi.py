@@ -176,8 +176,6 @@ class BmiSedem(Bmi):
         file; the current time is then the checkpoint's). A bad file raises
         :class:`sedem.InvalidArgumentError` with the library's message (``file:line:column:
         key.path: what is wrong``)."""
-        if self._scene is not None:
-            self.finalize()
         if config_file is None:
             raise ValueError("initialize: expected the path of a scene file, got None")
         path = os.fspath(config_file)
@@ -211,6 +209,8 @@ class BmiSedem(Bmi):
         except BaseException:
             scene.close()
             raise
+        if self._scene is not None:   # replaced only once the new one stands: a failed
+            self.finalize()           # initialize leaves a running model as it was
         self._scene = scene
         self._duration_ka = duration_ka
         self._interval_ka = interval_ka
