@@ -8,6 +8,6 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j 2
 mkdir -p out
-./build/tools/cli/sedem run --out out/demo --quiet
+./build/tools/cli/sedem run --out out/demo --quiet --overwrite
 .venv/bin/python tools/plot_delta.py out/demo/run.h5 out/demo/figure.png
 echo "snapshots: out/demo/run.h5 (ParaView: out/demo/run.xdmf)  figure: out/demo/figure.png"

@@ -28,7 +28,7 @@ member() {
     "$bin/sedem" resume "$dir" --quiet --threads 1 >> "$dir/log.txt" 2>&1 || rc=$?
   else
     sed "s/^seed: .*/seed: $seed/" "$scene" > "$dir/scene.yaml"
-    "$bin/sedem" run "$dir/scene.yaml" --out "$dir" --quiet --threads 1 --checkpoint-every "${CHECKPOINT_KA:-10}" \
+    "$bin/sedem" run "$dir/scene.yaml" --out "$dir" --quiet --threads 1 --checkpoint-every "${CHECKPOINT_KA:-10}" --overwrite \
       > "$dir/log.txt" 2>&1 || rc=$?
   fi
   if [ "$rc" != 0 ]; then  # stopped or failed: the next call resumes it from its checkpoint

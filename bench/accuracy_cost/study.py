@@ -122,7 +122,7 @@ def run_one(work: str, idx: int, spec, duration: float):
     with open(os.path.join(d, "scene.yaml"), "w") as f:
         f.write(scene_text(base, duration, edits))
     with open(os.path.join(d, "log.txt"), "w") as log:
-        p = subprocess.Popen([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", "1"],
+        p = subprocess.Popen([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", "1", "--overwrite"],
                              stdout=log, stderr=subprocess.STDOUT,
                              env={**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "passive"})
         # CPU time of this child alone (user + system): unlike wall time it does not depend on what

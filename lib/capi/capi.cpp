@@ -1516,7 +1516,10 @@ SEDEM_API sedem_status sedem_run_file_write(sedem_run_file *file, const sedem_si
 SEDEM_API sedem_status sedem_run_file_close(sedem_run_file *file) {
     if (!file) return SEDEM_OK;
     std::unique_ptr<sedem_run_file> own(file);
-    const sedem_status st = run_file_guard(file, [&] { file->writer->close(); });
+    const sedem_status st = run_file_guard(file, [&] {
+        file->writer->set_status("closed");
+        file->writer->close();
+    });
     if (st != SEDEM_OK) g_last_error = file->last_error;
     return st;
 }

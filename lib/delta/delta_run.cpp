@@ -839,6 +839,28 @@ void continue_run(DeltaRun &run, io::RunWriter &writer, const std::string &out_d
 }
 }  // namespace
 
+namespace {
+// The package loop with the run file's status kept: "failed: ..." for an error (then rethrown),
+// else "stopped at T ka" or "completed".
+void continue_run_with_status(DeltaRun &run, io::RunWriter &writer, const std::string &out_dir, const RunControl &ctl,
+                              const std::function<void(const DeltaRun &)> &progress,
+                              const std::function<bool()> &stop_requested, RunOutcome &outcome) {
+    try {
+        continue_run(run, writer, out_dir, ctl, progress, stop_requested, outcome);
+    } catch (const std::exception &e) {
+        try {
+            writer.set_status(std::string("failed: ") + e.what());
+        } catch (...) {  // a file that cannot take its status (a full disk) keeps "running"
+        }
+        throw;
+    }
+    std::ostringstream st;
+    if (outcome.stopped) st << "stopped at " << run.time_ka() << " ka";
+    else st << "completed";
+    writer.set_status(st.str());
+}
+}  // namespace
+
 std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::string &out_dir,
                                     const std::function<void(const DeltaRun &)> &progress,
                                     const std::function<bool()> &stop_requested, const RunControl &ctl,
@@ -852,10 +874,12 @@ std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::str
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     io::RunWriter writer(out_dir + "/run.h5", run->metadata(version_string(), stamp), ctl.vtk_series);
     RunOutcome local;
-    continue_run(*run, writer, out_dir, ctl, progress, stop_requested, outcome ? *outcome : local);
+    continue_run_with_status(*run, writer, out_dir, ctl, progress, stop_requested, outcome ? *outcome : local);
     writer.close();
     return run;
 }
+
+
 
 std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
                                      const std::function<void(const DeltaRun &)> &progress,
@@ -870,7 +894,7 @@ std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
     RunOutcome &o = outcome ? *outcome : local;
     o.snapshots_dropped = writer.snapshots_dropped();
     o.resumed_from_ka = run->time_ka();
-    continue_run(*run, writer, out_dir, ctl, progress, stop_requested, o);
+    continue_run_with_status(*run, writer, out_dir, ctl, progress, stop_requested, o);
     writer.close();
     return run;
 }

@@ -249,6 +249,7 @@ RunWriter::RunWriter(const std::string &h5_path, const RunMetadata &meta, bool v
         write_double_attr(c, run.get(), "packet_ka", meta.packet_ka);
         write_double_attr(c, run.get(), "duration_ka", meta.duration_ka);
         write_strings(c, run.get(), "scene_text", {meta.scene_text}, true);
+        write_string_attr(c, run.get(), "status", "running");
     }
     create_group(c, f, "snapshots");
     {
@@ -321,6 +322,17 @@ RunWriter::RunWriter(const std::string &h5_path, double resume_at_ka)
     write_xdmf();
     if (vtk_) write_vtk_collection();
     file_ = file.release();
+    set_status("running");
+}
+
+void RunWriter::set_status(const std::string &status) {
+    if (file_ < 0) fail(SEDEM_ERR_WRONG_ORDER, "HDF5 run file '", h5_path_, "': set_status() after close()");
+    QuietHdf5 quiet;
+    Ctx c{h5_path_, SEDEM_ERR_INTERNAL};
+    Handle run = c.own(H5Gopen2(file_, "run", H5P_DEFAULT), H5Gclose, "cannot open /run");
+    if (H5Aexists(run.get(), "status") > 0) c.check(H5Adelete(run.get(), "status"), "cannot replace /run status");
+    write_string_attr(c, run.get(), "status", status);
+    c.check(H5Fflush(file_, H5F_SCOPE_LOCAL), "cannot flush the run status");
 }
 
 void RunWriter::write(const SnapshotData &s, bool interrupted) {
@@ -333,8 +345,11 @@ void RunWriter::write(const SnapshotData &s, bool interrupted) {
     const std::string where = "/snapshots/" + name;
     const std::size_t n = s.id.size(), m = s.segment_body.size();
     Handle snaps = c.own(H5Gopen2(file_, "snapshots", H5P_DEFAULT), H5Gclose, "cannot open /snapshots");
+    bool linked = false;
     try {
-        Handle g = create_group(c, snaps.get(), name.c_str());
+        // Written as an anonymous group and linked into /snapshots only when complete, so no
+        // reader ever sees half a snapshot, even of a run killed while writing one.
+        Handle g = c.own(H5Gcreate_anon(snaps.get(), H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "cannot create a snapshot group");
         const hid_t gid = g.get();
         write_double_attr(c, gid, "time_ka", s.time_ka);
         write_double_attr(c, gid, "model_time_s", s.model_time_s);
@@ -428,10 +443,12 @@ void RunWriter::write(const SnapshotData &s, bool interrupted) {
             c.check(H5Dwrite(ds.get(), H5T_NATIVE_INT32, mspace.get(), fspace.get(), H5P_DEFAULT, idx.data()),
                     "cannot write /xdmf/point_index");
         }
+        c.check(H5Olink(gid, snaps.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "cannot link " + where);
+        linked = true;
         c.check(H5Fflush(file_, H5F_SCOPE_LOCAL), "cannot flush after writing " + where);
     } catch (...) {
-        // Leave no half-written group behind, so the numbering stays without gaps.
-        H5Ldelete(snaps.get(), name.c_str(), H5P_DEFAULT);
+        // Leave no group behind, so the numbering stays without gaps.
+        if (linked) H5Ldelete(snaps.get(), name.c_str(), H5P_DEFAULT);
         H5Eclear2(H5E_DEFAULT);
         throw;
     }
@@ -575,6 +592,7 @@ RunMetadata read_metadata(const std::string &h5_path) {
     m.duration_ka = read_scalar_attr<double>(c, run.get(), "duration_ka");
     const auto text = read_strings(c, run.get(), "/run", "scene_text");
     m.scene_text = text.empty() ? std::string() : text.front();
+    if (H5Aexists(run.get(), "status") > 0) m.status = read_string_attr(c, run.get(), "status");
     return m;
 }
 

@@ -26,6 +26,10 @@ struct RunMetadata {
     double model_seconds_per_ka = 0.0;  // time compression (s of model time per ka)
     double packet_ka = 0.0;             // deposition-packet length used for colouring (ka)
     double duration_ka = 0.0;           // planned run length (ka)
+    // How the run ended, as the writer last recorded it (/run attribute `status`; "" in files
+    // written before it existed): "running" (or killed while running), "completed", "stopped at
+    // T ka", "failed: message", "closed" (a host's file through the C API). Not written from here.
+    std::string status;
 };
 
 // One output time. Per-disc arrays (id ... packet) all have one entry per disc, in the same order
@@ -117,6 +121,8 @@ public:
     // per segment, times finite and not decreasing) before writing anything. interrupted marks
     // the state of a run stopped between output times (attribute `interrupted` = 1).
     void write(const SnapshotData &s, bool interrupted = false);
+    // Records how the run stands (/run attribute `status`, flushed at once): RunMetadata::status.
+    void set_status(const std::string &status);
     // Closes the file; further write() calls throw. Idempotent.
     void close();
 

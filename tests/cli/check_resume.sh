@@ -19,6 +19,10 @@ say() { echo "check_resume: $*"; fail=1; }
 rc=$?
 [ "$rc" = 0 ] && grep -q "^stopped at 120.0 ka" "$work/until.log" && [ -f "$work/until/checkpoint.h5" ] ||
   say "--until 120 gave exit $rc and: $(cat "$work/until.log")"
+if [ -x "$src/.venv/bin/python" ]; then
+  st=$("$src/.venv/bin/python" -c "import h5py,sys; print(h5py.File(sys.argv[1], 'r')['run'].attrs['status'])" "$work/until/run.h5" 2>/dev/null)
+  [ -z "$st" ] || [ "$st" = "stopped at 120 ka" ] || say "status of a stopped run: $st"
+fi
 "$bin" resume "$work/until" --quiet --threads 1 > "$work/until_resume.log" 2>&1
 rc=$?
 [ "$rc" = 0 ] && grep -q "resuming .* at 120.0 ka" "$work/until_resume.log" && grep -q "removed 1 snapshot" "$work/until_resume.log" ||
@@ -45,6 +49,18 @@ fi
 # Resuming a finished run does nothing and keeps the file.
 "$bin" resume "$work/until" --quiet > "$work/again.log" 2>&1 || say "resume of a finished run: $(cat "$work/again.log")"
 "$compare" "$work/whole/run.h5" "$work/until/run.h5" > /dev/null 2>&1 || say "a second resume changed the run file"
+
+# The run file says how each run ended.
+status() { "$src/.venv/bin/python" -c "import h5py,sys; print(h5py.File(sys.argv[1], 'r')['run'].attrs['status'])" "$1" 2>/dev/null; }
+if [ -x "$src/.venv/bin/python" ] && "$src/.venv/bin/python" -c "import h5py" 2>/dev/null; then
+  [ "$(status "$work/whole/run.h5")" = completed ] || say "status of a finished run: $(status "$work/whole/run.h5")"
+  [ "$(status "$work/until/run.h5")" = completed ] || say "status of a resumed run: $(status "$work/until/run.h5")"
+fi
+# A directory that holds a run is not overwritten unless asked.
+"$bin" run "$work/scene.yaml" --quiet --out "$work/whole" > "$work/again.log" 2>&1
+rc=$?
+[ "$rc" = 2 ] && grep -q "exists (a run, completed): pass --overwrite" "$work/again.log" || say "rerun into a run: exit $rc: $(cat "$work/again.log")"
+"$compare" "$work/whole/run.h5" "$work/until/run.h5" > /dev/null 2>&1 || say "a refused run changed the file"
 
 # Bad checkpoints: exit 2 with a message naming the file.
 expect2() {  # expect2 MESSAGE_PART DIR

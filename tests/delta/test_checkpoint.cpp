@@ -370,3 +370,27 @@ TEST(Checkpoint, DamagedOrForeignFilesAreRefused) {
     EXPECT_NO_THROW(io::load_simulation(good));
     fs::remove_all(dir);
 }
+
+// The run file records how the run ended: completed, stopped at its time, or failed with the
+// error (here a host callback that throws).
+TEST(Checkpoint, RunFileSaysHowTheRunEnded) {
+    const std::string dir = temp_dir("status");
+    scene::SceneSpec spec = rich_scene();
+    spec.time.duration_ka = 20.0;
+    spec.time.output_ka = {10.0, 20.0};
+    delta::run_scene(spec, dir + "/done");
+    EXPECT_EQ(io::read_metadata(dir + "/done/run.h5").status, "completed");
+    delta::RunControl ctl;
+    ctl.until_ka = 10.0;
+    delta::run_scene(spec, dir + "/stopped", {}, {}, ctl);
+    EXPECT_EQ(io::read_metadata(dir + "/stopped/run.h5").status, "stopped at 10 ka");
+    int calls = 0;
+    EXPECT_THROW(delta::run_scene(spec, dir + "/failed", {}, [&]() -> bool {
+                     if (++calls == 2) throw std::runtime_error("the host gave up");
+                     return false;
+                 }),
+                 std::runtime_error);
+    EXPECT_EQ(io::read_metadata(dir + "/failed/run.h5").status, "failed: the host gave up");
+    EXPECT_EQ(io::snapshot_count(dir + "/failed/run.h5"), 1u);  // the snapshot at 10 ka, complete
+    fs::remove_all(dir);
+}

@@ -2,6 +2,7 @@
 // material.
 //
 //   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA] [--vtk]
+//             [--overwrite]
 //                                                                 (no scene: the built-in demo)
 //   sedem resume DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
 //   sedem analyse RUN.h5 [--csv FILE] [--no-write]
@@ -47,6 +48,7 @@
 #include "delta/delta_run.hpp"
 #include "delta/biaxial.hpp"
 #include "delta/repose.hpp"
+#include "io/run_output.hpp"
 #include "io/state_file.hpp"
 #include "scene/scene_yaml.hpp"
 
@@ -401,6 +403,8 @@ int main(int argc, char **argv) {
         ->check(CLI::NonNegativeNumber);
     run_cmd->add_option("--until", until_ka, "Stop at this geological time (ka), with a checkpoint to resume from")
         ->check(CLI::NonNegativeNumber);
+    bool overwrite = false;
+    run_cmd->add_flag("--overwrite", overwrite, "Replace a run already in DIR (default: refuse)");
     bool vtk = false;
     run_cmd->add_flag("--vtk", vtk, "Also write a VTK series (DIR/run_vtk/*.vtu, DIR/run.pvd) that meshio and ParaView read");
 
@@ -504,6 +508,21 @@ int main(int argc, char **argv) {
         if (!resuming) {
             spec = scene_path.empty() ? sedem::scene::demo_scene() : sedem::scene::parse_scene_file(scene_path);
             if (threads >= 0) spec.threads = threads;
+            const std::string existing = out_dir + "/run.h5";
+            std::error_code ec;
+            if (std::filesystem::exists(existing, ec)) {
+                if (!overwrite) {
+                    std::string status = "not a sedem run file";
+                    try {
+                        const auto meta = sedem::io::read_metadata(existing);
+                        status = meta.status.empty() ? "a run" : "a run, " + meta.status;
+                    } catch (const sedem::Error &) {
+                    }
+                    sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, existing, " exists (", status,
+                                "): pass --overwrite to replace it, or `sedem resume ", out_dir, "` to continue a stopped run");
+                }
+                std::filesystem::remove(sedem::delta::checkpoint_path(out_dir), ec);  // of the run replaced
+            }
         } else {
             const sedem::io::CheckpointHeader h = sedem::io::read_checkpoint_header(sedem::delta::checkpoint_path(out_dir));
             if (h.kind != "scene")
