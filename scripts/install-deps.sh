@@ -4,7 +4,8 @@
 # bmi-tester for the BMI face; gimli.units, with which bmi-tester also checks the units (0.3.4
 # pinned: 0.4.1 installs here without an importable gimli.units); landlab for the Landlab component
 # (requireit < 0.9: 0.9.0 uses Python 3.12 syntax, and Debian 12 has 3.11); meshio, which the
-# tests read the VTK series with.
+# tests read the VTK series with; Dask, distributed and dask-jobqueue for `sedem ensemble`
+# (versions that support Python 3.11).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
@@ -23,7 +24,7 @@ fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -c "import numpy, matplotlib, h5py, pytest, yaml, bmipy, bmi_tester, gimli.units, landlab, meshio" \
-  2>/dev/null || \
+.venv/bin/python -c "import numpy, matplotlib, h5py, pytest, yaml, bmipy, bmi_tester, gimli.units, landlab, meshio, \
+dask, distributed, dask_jobqueue" 2>/dev/null || \
   .venv/bin/pip install --quiet numpy matplotlib pytest h5py pyyaml bmipy bmi-tester "gimli.units==0.3.4" landlab \
-                        "requireit<0.9" meshio
+                        "requireit<0.9" meshio "dask==2026.11.0" "distributed==2026.11.0" "dask-jobqueue==0.9.0"

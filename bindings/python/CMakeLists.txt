@@ -47,7 +47,7 @@ set_target_properties(sedem_python PROPERTIES
 
 # The pure-Python package, copied next to the module.
 set(SEDEM_PY_SOURCES __init__.py errors.py constants.py _convert.py simulation.py analysis.py calibration.py bmi.py
-  landlab.py)
+  landlab.py ensemble.py)
 set(_copied "")
 foreach(f IN LISTS SEDEM_PY_SOURCES)
   add_custom_command(OUTPUT ${SEDEM_PY_PACKAGE_DIR}/${f}
@@ -65,3 +65,7 @@ configure_file(setup.py.in ${CMAKE_CURRENT_BINARY_DIR}/setup.py COPYONLY)
 install(TARGETS sedem_python LIBRARY DESTINATION ${SEDEM_PYTHON_INSTALL_DIR}/sedem)
 list(TRANSFORM SEDEM_PY_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/sedem/ OUTPUT_VARIABLE _py_files)
 install(FILES ${_py_files} ${SEDEM_PY_PACKAGE_DIR}/capi.py DESTINATION ${SEDEM_PYTHON_INSTALL_DIR}/sedem)
+
+# `sedem ensemble` runs sedem.ensemble with this interpreter and, from the build tree, this package.
+target_compile_definitions(sedem_cli PRIVATE SEDEM_PYTHON="${Python3_EXECUTABLE}"
+                           SEDEM_PYTHON_PATH="${CMAKE_CURRENT_BINARY_DIR}")

@@ -130,6 +130,7 @@ sedem::io::SnapshotData plain_snapshot(const sedem::Simulation &sim, double time
     s.model_time_s = sim.time();
     s.sea_level_m = sea_level_m;
     s.step = sim.step_count();
+    s.discs_lost = sim.lost_count();
     const sedem::ParticleStore &p = sim.particles();
     for (std::uint32_t row : sim.id_order()) {
         s.id.push_back(p.id[row]);

@@ -542,6 +542,7 @@ io::SnapshotData DeltaRun::snapshot() const {
     s.model_time_s = sim_->time();
     s.sea_level_m = sea_level_at(t_ka_);
     s.step = sim_->step_count();
+    s.discs_lost = sim_->lost_count();
     const ParticleStore &p = sim_->particles();
     for (std::uint32_t row : sim_->id_order()) {
         const std::uint64_t id = p.id[row];

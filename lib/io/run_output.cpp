@@ -355,6 +355,7 @@ void RunWriter::write(const SnapshotData &s, bool interrupted) {
         write_double_attr(c, gid, "model_time_s", s.model_time_s);
         write_double_attr(c, gid, "sea_level_m", s.sea_level_m);
         write_u64_attr(c, gid, "step", s.step);
+        write_u64_attr(c, gid, "discs_lost", s.discs_lost);
         if (interrupted) write_i32_attr(c, gid, "interrupted", 1);
         write_array(c, gid, "id", s.id, "1");
         write_array(c, gid, "x", s.x, "m");
@@ -612,6 +613,7 @@ SnapshotData read_snapshot(const std::string &h5_path, std::size_t index) {
     s.model_time_s = read_scalar_attr<double>(c, gid, "model_time_s");
     s.sea_level_m = read_scalar_attr<double>(c, gid, "sea_level_m");
     s.step = read_scalar_attr<std::uint64_t>(c, gid, "step");
+    if (H5Aexists(gid, "discs_lost") > 0) s.discs_lost = read_scalar_attr<std::uint64_t>(c, gid, "discs_lost");
     s.id = read_array<std::uint64_t>(c, gid, where, "id");
     s.x = read_array<double>(c, gid, where, "x");
     s.z = read_array<double>(c, gid, where, "z");

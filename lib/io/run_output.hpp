@@ -40,6 +40,7 @@ struct SnapshotData {
     double model_time_s = 0.0;  // simulator time (s)
     double sea_level_m = 0.0;   // sea level elevation (m)
     std::uint64_t step = 0;     // simulator step count
+    std::uint64_t discs_lost = 0;  // discs that left the domain so far (attribute `discs_lost`)
     std::vector<std::uint64_t> id;
     std::vector<double> x, z, radius, vx, vz, deposition_time_ka;
     std::vector<std::int32_t> material, package, packet;

@@ -44,7 +44,7 @@ int main(int argc, char **argv) {
             same(at + "time_ka", a.time_ka, b.time_ka);
             same(at + "model_time_s", a.model_time_s, b.model_time_s);
             same(at + "sea_level_m", a.sea_level_m, b.sea_level_m);
-            same(at + "step", std::vector<std::uint64_t>{a.step}, std::vector<std::uint64_t>{b.step});
+            same(at + "step", std::vector<std::uint64_t>{a.step, a.discs_lost}, std::vector<std::uint64_t>{b.step, b.discs_lost});
             same(at + "id", a.id, b.id);
             using D = std::vector<double>;
             using Row = std::tuple<const char *, const D *, const D *>;

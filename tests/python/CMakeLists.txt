@@ -9,7 +9,7 @@ if(NOT _sedem_py_pytest EQUAL 0)
 endif()
 # One OpenMP thread: these tests check the bindings, not parallel physics.
 set(_env "OMP_NUM_THREADS=1;PYTHONPATH=${PROJECT_BINARY_DIR}/bindings/python;PYTHONDONTWRITEBYTECODE=1;SEDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEDEM_CLI=$<TARGET_FILE:sedem_cli>")
-foreach(suite simulation errors scene sync)
+foreach(suite simulation errors scene sync ensemble)
   add_test(NAME python_${suite}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300)

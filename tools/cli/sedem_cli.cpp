@@ -5,6 +5,7 @@
 //             [--overwrite]
 //                                                                 (no scene: the built-in demo)
 //   sedem resume DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
+//   sedem ensemble FILE [--workers N] [--scheduler ADDR] [--plot MEASURE] [--gather-only]
 //   sedem analyse RUN.h5 [--csv FILE] [--no-write]
 //   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rolling-mu MU_R] [--rotation|--no-rotation]
 //                          [--seed S] [--threads T] [--per-pour N] [--damping-ratio Z]
@@ -41,6 +42,11 @@
 #include <optional>
 #include <iostream>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include "analysis/front.hpp"
 #include "core/error.hpp"
@@ -380,6 +386,30 @@ int analyse_run(const std::string &path, std::string csv, bool write, double ban
                 write ? " and the profile/front/failure of every snapshot into the run file" : "");
     return 0;
 }
+// `sedem ensemble ARGS`: the ensemble layer is Python (sedem.ensemble, on Dask); run it with the
+// interpreter the bindings were built for, this sedem as the member command, and the build's
+// package on the path when it is not installed.
+int run_ensemble(const std::vector<std::string> &args) {
+#ifndef SEDEM_PYTHON
+    (void)args;
+    sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "this sedem was built without the Python bindings, which the ensemble layer needs");
+#else
+    std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const char *python = std::getenv("SEDEM_PYTHON");
+    std::string py = python && *python ? python : SEDEM_PYTHON;
+    std::string path = SEDEM_PYTHON_PATH;
+    if (const char *old = std::getenv("PYTHONPATH"); old && *old) path += std::string(":") + old;
+    setenv("PYTHONPATH", path.c_str(), 1);
+    setenv("SEDEM_CLI", self.c_str(), 0);
+    std::vector<std::string> argv_s = {py, "-m", "sedem.ensemble"};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char *> argv;
+    for (auto &a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "cannot run ", py, ": ", std::strerror(errno), " (set SEDEM_PYTHON)");
+#endif
+}
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -417,6 +447,11 @@ int main(int argc, char **argv) {
                                                 "Checkpoint interval (ka; default: the one the run was started with)")
                              ->check(CLI::NonNegativeNumber);
     resume_cmd->add_option("--until", until_ka, "Stop again at this geological time (ka)")->check(CLI::NonNegativeNumber);
+
+    auto *ens_cmd = app.add_subcommand("ensemble", "Run an ensemble (seeds x a sweep of scene keys) on Dask: "
+                                                   "python -m sedem.ensemble (docs/ensembles.md)");
+    ens_cmd->allow_extras();
+    ens_cmd->prefix_command();
 
     auto *check_cmd = app.add_subcommand("check", "Validate a scene file without running it (every error, at its file:line:column)");
     std::string check_path;
@@ -487,6 +522,7 @@ int main(int argc, char **argv) {
     biax_cmd->add_flag("--quiet", ba.quiet, "No progress lines");
     CLI11_PARSE(app, argc, argv);
 
+    if (*ens_cmd) return guarded([&] { return run_ensemble(ens_cmd->remaining()); });
     if (*check_cmd)
         return guarded([&] {
             const sedem::scene::SceneSpec spec = sedem::scene::parse_scene_file(check_path);  // parsing validates
