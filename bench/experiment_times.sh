@@ -29,7 +29,7 @@ if [ -n "$factor" ]; then
     sed "s/^\( *time_step_safety:\) *[0-9.]*/\1 $factor/" "$scene" >"$run_scene"
 fi
 /usr/bin/time -f "TIME wall=%e user=%U sys=%S maxrss_kb=%M" -o "$out/time.txt" \
-    "$CLI" run "$run_scene" --out "$out" --quiet --threads "$threads" --overwrite >"$out/log.txt" 2>&1
+    "$CLI" run "$run_scene" --out "$out" --log --threads "$threads" --overwrite >"$out/log.txt" 2>&1
 wall=$(sed -n 's/.*wall=\([0-9.]*\).*/\1/p' "$out/time.txt")
 cpu=$(awk '{for (i = 1; i <= NF; ++i) { split($i, kv, "="); v[kv[1]] = kv[2] } } END { print v["user"] + v["sys"] }' "$out/time.txt")
 rss=$(sed -n 's/.*maxrss_kb=\([0-9]*\).*/\1/p' "$out/time.txt")

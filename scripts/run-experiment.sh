@@ -12,6 +12,6 @@ scene=examples/scenes/$name.yaml
 out=out/$name
 mkdir -p "$out"
 start=$(date +%s)
-./build/tools/cli/sedem run "$scene" --out "$out" --quiet --threads "$threads" --overwrite 2>&1 | tee "$out/log.txt"
+./build/tools/cli/sedem run "$scene" --out "$out" --log --threads "$threads" --overwrite 2>&1 | tee "$out/log.txt"
 echo "wall time $(( $(date +%s) - start )) s" | tee -a "$out/log.txt"
 .venv/bin/python tools/plot_delta.py "$out/run.h5" "$out/figure.png" | tee -a "$out/log.txt"

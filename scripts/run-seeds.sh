@@ -25,10 +25,10 @@ member() {
   local start; start=$(date +%s)
   local rc=0
   if [ -f "$dir/checkpoint.h5" ] && [ -f "$dir/run.h5" ]; then
-    "$bin/sedem" resume "$dir" --quiet --threads 1 >> "$dir/log.txt" 2>&1 || rc=$?
+    "$bin/sedem" resume "$dir" --log --threads 1 >> "$dir/log.txt" 2>&1 || rc=$?
   else
     sed "s/^seed: .*/seed: $seed/" "$scene" > "$dir/scene.yaml"
-    "$bin/sedem" run "$dir/scene.yaml" --out "$dir" --quiet --threads 1 --checkpoint-every "${CHECKPOINT_KA:-10}" --overwrite \
+    "$bin/sedem" run "$dir/scene.yaml" --out "$dir" --log --threads 1 --checkpoint-every "${CHECKPOINT_KA:-10}" --overwrite \
       > "$dir/log.txt" 2>&1 || rc=$?
   fi
   if [ "$rc" != 0 ]; then  # stopped or failed: the next call resumes it from its checkpoint

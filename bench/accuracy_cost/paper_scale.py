@@ -75,7 +75,7 @@ def run_one(work: str, factor: float, seed: int, threads: int = 1) -> str:
     with open(os.path.join(d, "commit"), "w") as f:
         f.write((commit or "unknown") + "\n")
     with open(os.path.join(d, "log.txt"), "w") as log:
-        r = subprocess.run([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", str(threads)],
+        r = subprocess.run([CLI, "run", os.path.join(d, "scene.yaml"), "--out", d, "--quiet", "--threads", str(threads), "--overwrite"],
                            stdout=log, stderr=subprocess.STDOUT,
                            env={**os.environ, "OMP_NUM_THREADS": str(threads)})
     if r.returncode != 0 or not complete(d):

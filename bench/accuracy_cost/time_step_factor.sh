@@ -18,7 +18,7 @@ run() {  # factor seed
         -e "s/^seed: .*/seed: $s/" -e "s/^  settle_model_seconds: \(.*\)/  settle_model_seconds: \1\n  time_step_safety: $f/" \
         "$base" > "$dir/scene.yaml"
     local t0; t0=$(date +%s.%N)
-    ./build/tools/cli/sedem run "$dir/scene.yaml" --out "$dir" --quiet --threads 1 --overwrite > "$dir/log.txt" 2>&1
+    ./build/tools/cli/sedem run "$dir/scene.yaml" --out "$dir" --log --threads 1 --overwrite > "$dir/log.txt" 2>&1
     echo "$f $s $(echo "$(date +%s.%N) - $t0" | bc)" >> "$work/times.txt"
 }
 finest=${factors[0]}

@@ -13,3 +13,7 @@ add_test(NAME cli_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.sh $<TARGET_FILE:sedem_cli> $<TARGET_FILE:compare_runs>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_check)
 set_tests_properties(cli_resume PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "check_resume: passed")
+# The time left printed halfway through the demo is within a factor of two of the truth.
+add_test(NAME cli_eta COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_eta.sh $<TARGET_FILE:sedem_cli>
+                              ${CMAKE_CURRENT_BINARY_DIR}/eta_check)
+set_tests_properties(cli_eta PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE PASS_REGULAR_EXPRESSION "check_eta: passed")

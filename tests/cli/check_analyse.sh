@@ -13,6 +13,12 @@ before=$(sha256sum "$work/run/run.h5" | cut -d' ' -f1)
 "$bin" analyse "$work/run/run.h5" --no-write --csv "$work/front.csv" --band-strain 0.02 > "$work/analyse.log"
 after=$(sha256sum "$work/run/run.h5" | cut -d' ' -f1)
 [ "$before" = "$after" ] || { echo "check_analyse: --no-write changed the run file"; exit 1; }
+# By default the run file is left unchanged too; --write stores the analysis in it.
+"$bin" analyse "$work/run/run.h5" --csv "$work/front_default.csv" > /dev/null
+[ "$(sha256sum "$work/run/run.h5" | cut -d' ' -f1)" = "$before" ] || { echo "check_analyse: analyse without --write changed the run file"; exit 1; }
+cp "$work/run/run.h5" "$work/written.h5"
+"$bin" analyse "$work/written.h5" --write --csv "$work/front_written.csv" > "$work/written.log"
+grep -q "into the run file" "$work/written.log" || { echo "check_analyse: --write did not say it wrote"; cat "$work/written.log"; exit 1; }
 head -1 "$work/front.csv" | grep -q ',trajectory_since_previous,failure_depth_m,failure_depth_fraction,failure_bands$' \
   || { echo "check_analyse: header lacks the failure columns"; head -1 "$work/front.csv"; exit 1; }
 [ "$(wc -l < "$work/front.csv")" = 4 ] || { echo "check_analyse: expected 3 snapshot rows"; cat "$work/front.csv"; exit 1; }

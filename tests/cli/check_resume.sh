@@ -59,7 +59,7 @@ fi
 # A directory that holds a run is not overwritten unless asked.
 "$bin" run "$work/scene.yaml" --quiet --out "$work/whole" > "$work/again.log" 2>&1
 rc=$?
-[ "$rc" = 2 ] && grep -q "exists (a run, completed): pass --overwrite" "$work/again.log" || say "rerun into a run: exit $rc: $(cat "$work/again.log")"
+[ "$rc" = 2 ] && grep -q "exists (a run, completed): pass --force" "$work/again.log" || say "rerun into a run: exit $rc: $(cat "$work/again.log")"
 "$compare" "$work/whole/run.h5" "$work/until/run.h5" > /dev/null 2>&1 || say "a refused run changed the file"
 
 # Bad checkpoints: exit 2 with a message naming the file.

@@ -268,7 +268,7 @@ def test_bad_calls_raise(bmi, scene_file, tmp_path):
     fresh = BmiSedem()
     with pytest.raises(RuntimeError, match="initialize"):
         fresh.get_current_time()
-    with pytest.raises(sedem.InvalidArgumentError, match="cannot open the scene file"):
+    with pytest.raises(FileNotFoundError, match="scene file not found"):
         fresh.initialize(str(tmp_path / "missing.yaml"))
     bad = tmp_path / "bad.yaml"
     bad.write_text(SCENE.replace("package_interval_ka: 10", "package_interval: 10"))
@@ -398,7 +398,7 @@ def test_failed_initialize_keeps_the_running_model(scene_file):
     b = BmiSedem()
     b.initialize(scene_file)
     b.update()
-    with pytest.raises(sedem.InvalidArgumentError):
+    with pytest.raises(FileNotFoundError):
         b.initialize(scene_file + ".missing")
     assert b.get_current_time() == 10000.0
     b.update()

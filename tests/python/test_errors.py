@@ -139,9 +139,13 @@ def test_creation_errors_use_the_thread_message():
 
 def test_missing_and_bad_scene_files(tmp_path):
     missing = tmp_path / "no" / "scene.yaml"
-    with pytest.raises(sedem.InvalidArgumentError) as info:
+    with pytest.raises(FileNotFoundError) as info:
         sedem.Scene.from_file(missing)
-    assert str(missing) in info.value.message
+    assert info.value.filename == str(missing)
+    unreadable = tmp_path / "dir.yaml"
+    unreadable.mkdir()
+    with pytest.raises(sedem.InvalidArgumentError, match="not a regular file"):
+        sedem.Scene.from_file(unreadable)
     bad = "materials:\n  - {name: g, density: -3}\nbodies: []\n"
     with pytest.raises(sedem.InvalidArgumentError) as info:
         sedem.Scene.from_text(bad, name="bad.yaml")

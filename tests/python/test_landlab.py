@@ -153,7 +153,7 @@ def test_construction_errors(grid, scene_file, tmp_path):
     bad.write_text(SCENE.replace("package_interval_ka: 10", "package_interval_ka: -10"))
     with pytest.raises(sedem.InvalidArgumentError, match="bad.yaml"):
         DeltaFront(g, str(bad))
-    with pytest.raises(sedem.InvalidArgumentError):
+    with pytest.raises(FileNotFoundError):
         DeltaFront(g, str(tmp_path / "missing.yaml"))
     g.add_zeros(TOPO, at="node", dtype=int)
     with pytest.raises(FieldError, match=TOPO):
@@ -427,3 +427,10 @@ def test_workflow_beside_a_landlab_diffuser_feeding_the_coast(scene_file):
         front.finalize()
     for supplied, placed, rmax in areas:  # the package carried the diffuser's flux, to one disc
         assert abs(placed - supplied) <= np.pi * rmax * rmax
+
+
+def test_component_cites_the_paper_and_uses_the_bmi_year():
+    from sedem.landlab import DeltaFront
+
+    assert "10.1111/bre.12309" in DeltaFront._cite_as and "@article" in DeltaFront._cite_as
+    assert DeltaFront._time_units == "yr"

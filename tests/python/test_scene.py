@@ -292,7 +292,7 @@ def test_checkpoint_continues_bitwise(tmp_path):
 
 
 def test_checkpoint_errors(tmp_path):
-    with pytest.raises(sedem.InvalidArgumentError, match="no such file"):
+    with pytest.raises(FileNotFoundError):
         sedem.load(tmp_path / "missing.h5")
     (tmp_path / "text.h5").write_text("not a checkpoint\n")
     with pytest.raises(sedem.InvalidArgumentError, match="not an HDF5 file"):

@@ -2,11 +2,11 @@
 // material.
 //
 //   sedem run [SCENE.yaml] --out DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA] [--vtk]
-//             [--overwrite]
+//             [--force]
 //                                                                 (no scene: the built-in demo)
 //   sedem resume DIR [--quiet] [--threads N] [--checkpoint-every KA] [--until KA]
 //   sedem ensemble FILE [--workers N] [--scheduler ADDR] [--plot MEASURE] [--gather-only]
-//   sedem analyse RUN.h5 [--csv FILE] [--no-write]
+//   sedem analyse RUN.h5 [--csv FILE] [--write]
 //   sedem calibrate repose [SCENE.yaml] [--discs N] [--mu MU] [--rolling-mu MU_R] [--rotation|--no-rotation]
 //                          [--seed S] [--threads T] [--per-pour N] [--damping-ratio Z]
 //                          [--viscous-damping NU] [--dump FILE.csv] [--seeds N] [--quiet]
@@ -14,13 +14,14 @@
 //                           [--pressures-mpa P,P,...] [--seed S] [--seeds N] [--threads T]
 //                           [--time-step-safety F] [--max-strain E] [--csv FILE] [--quiet]
 //
-// run: a progress line shows geological time, percent, discs, steps per second and the time left;
-// --quiet prints a log line per output time instead. Ctrl-C (or SIGTERM, or --until) stops after
+// run: a progress bar shows geological time, percent, discs, steps per second and the time left;
+// --log (or a stderr that is not a terminal) prints a log line every tenth of the run instead,
+// --quiet neither. Ctrl-C (or SIGTERM, or --until) stops after
 // the current package, writes what the run has and a checkpoint; `sedem resume DIR` continues it,
 // the run file ending as if the run had never stopped.
 // analyse: measures the surface profile and the delta front (shoreline, brink, toe, foreset dip)
-// of every snapshot of a run file with the settings of the scene stored in it, writes them into the
-// file (replacing earlier ones), prints a table with the brink-trajectory class of each interval
+// of every snapshot of a run file with the settings of the scene stored in it, with --write stores
+// them in the file (replacing earlier ones), prints a table with the brink-trajectory class of each interval
 // and writes it as CSV (default: beside the file, <stem>.front.csv). Runs write these themselves;
 // this is for files written before they did, or to measure again.
 // calibrate repose: pours a half-heap of the scene's supply material and radius distribution
@@ -425,7 +426,9 @@ int main(int argc, char **argv) {
     int threads = -1;
     run_cmd->add_option("scene", scene_path, "Scene file (docs/scene-format.md)");
     run_cmd->add_option("--out", out_dir, "Output directory (run.h5, run.xdmf)")->capture_default_str();
-    run_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
+    bool log_lines = false;
+    run_cmd->add_flag("--quiet", quiet, "No progress, only the summary at the end");
+    run_cmd->add_flag("--log", log_lines, "A log line every tenth of the run instead of a progress bar");
     run_cmd->add_option("--threads", threads, "OpenMP threads (overrides the scene)");
     double checkpoint_every = 0.0, until_ka = INFINITY;
     run_cmd->add_option("--checkpoint-every", checkpoint_every,
@@ -434,14 +437,15 @@ int main(int argc, char **argv) {
     run_cmd->add_option("--until", until_ka, "Stop at this geological time (ka), with a checkpoint to resume from")
         ->check(CLI::NonNegativeNumber);
     bool overwrite = false;
-    run_cmd->add_flag("--overwrite", overwrite, "Replace a run already in DIR (default: refuse)");
+    run_cmd->add_flag("--force,--overwrite", overwrite, "Replace a run already in DIR (default: refuse)");
     bool vtk = false;
     run_cmd->add_flag("--vtk", vtk, "Also write a VTK series (DIR/run_vtk/*.vtu, DIR/run.pvd) that meshio and ParaView read");
 
     auto *resume_cmd = app.add_subcommand("resume", "Continue a stopped run from DIR/checkpoint.h5, appending to DIR/run.h5");
     std::string resume_dir;
     resume_cmd->add_option("dir", resume_dir, "The run's output directory")->required();
-    resume_cmd->add_flag("--quiet", quiet, "Log lines instead of a progress bar");
+    resume_cmd->add_flag("--quiet", quiet, "No progress, only the summary at the end");
+    resume_cmd->add_flag("--log", log_lines, "A log line every tenth of the run instead of a progress bar");
     resume_cmd->add_option("--threads", threads, "OpenMP threads (default: the scene's)");
     auto *resume_every = resume_cmd->add_option("--checkpoint-every", checkpoint_every,
                                                 "Checkpoint interval (ka; default: the one the run was started with)")
@@ -462,7 +466,9 @@ int main(int argc, char **argv) {
     bool an_no_write = false;
     an_cmd->add_option("run", an_path, "Run file (HDF5) written by sedem run")->required();
     an_cmd->add_option("--csv", an_csv, "Table to write (default: <run stem>.front.csv beside the file)");
-    an_cmd->add_flag("--no-write", an_no_write, "Leave the run file unchanged");
+    bool an_write = false;
+    an_cmd->add_flag("--write", an_write, "Store the profiles, fronts and failure depths in the run file (default: leave it unchanged)");
+    an_cmd->add_flag("--no-write", an_no_write, "Leave the run file unchanged (the default)");
     double an_band_strain = 0;
     an_cmd->add_option("--band-strain", an_band_strain,
                        "Incremental max shear strain of a localised disc for the failure depth (default 0.01)")
@@ -533,7 +539,7 @@ int main(int argc, char **argv) {
                         spec.supply.package_interval_ka, probe.simulation().time_step());
             return 0;
         });
-    if (*an_cmd) return guarded([&] { return analyse_run(an_path, an_csv, !an_no_write, an_band_strain); });
+    if (*an_cmd) return guarded([&] { return analyse_run(an_path, an_csv, an_write && !an_no_write, an_band_strain); });
     if (*cal_cmd) return guarded([&] { return *biax_cmd ? calibrate_biaxial(ba) : calibrate_repose(ra); });
 
     return guarded([&] {
@@ -555,7 +561,7 @@ int main(int argc, char **argv) {
                     } catch (const sedem::Error &) {
                     }
                     sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, existing, " exists (", status,
-                                "): pass --overwrite to replace it, or `sedem resume ", out_dir, "` to continue a stopped run");
+                                "): pass --force to replace it, or `sedem resume ", out_dir, "` to continue a stopped run");
                 }
                 std::filesystem::remove(sedem::delta::checkpoint_path(out_dir), ec);  // of the run replaced
             }
@@ -567,34 +573,52 @@ int main(int argc, char **argv) {
         }
         std::signal(SIGINT, on_sigint);
         std::signal(SIGTERM, on_sigint);
-        const bool bar = !quiet && isatty(STDERR_FILENO);
+        const bool bar = !quiet && !log_lines && isatty(STDERR_FILENO);
+        const bool lines = !quiet && !bar;
         const auto t0 = std::chrono::steady_clock::now();
         double duration = spec.time.duration_ka;
         if (!resuming)
             std::fprintf(stderr, "sedem %s: %s, %.0f ka, output in %s/run.h5\n", sedem::version_string().c_str(),
                          scene_path.empty() ? "built-in demo" : scene_path.c_str(), duration, out_dir.c_str());
         double next_log = 0.0, last_el = 0.0;
-        std::uint64_t first_steps = 0, last_steps = 0, last_rebuilds = 0;
+        std::uint64_t first_steps = 0, last_steps = 0, last_rebuilds = 0, eta_steps = 0;
         bool first = true;
+        // The time left from the work left: a step costs about the same per disc, and discs
+        // accumulate with the supply, so the work done so far (disc-steps) and its cost give a rate,
+        // and the work left is the steps left times the mean disc count over them (the count
+        // extrapolated linearly from its growth so far).
+        double work_done = 0.0, first_ka = 0.0, first_discs = 0.0;
         auto progress = [&](const sedem::delta::DeltaRun &r) {
+            const double n_now = static_cast<double>(r.simulation().disc_count());
             if (first) {  // a resumed run counts its rate and time left from where it started again
                 first = false;
                 duration = r.spec().time.duration_ka;
-                first_steps = last_steps = r.simulation().step_count();
+                first_steps = last_steps = eta_steps = r.simulation().step_count();
                 last_rebuilds = r.simulation().rebuild_count();
                 next_log = std::ceil((r.time_ka() - 1e-9) / (duration / 10)) * (duration / 10);
+                first_ka = start_ka;
+                first_discs = n_now;
             }
+            const std::uint64_t steps_now = r.simulation().step_count();
+            work_done += n_now * static_cast<double>(steps_now - eta_steps);
+            eta_steps = steps_now;
             const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const double frac = r.time_ka() / duration;
-            const double done = (r.time_ka() - start_ka) / (duration - start_ka);
-            const double sps = el > 0 ? static_cast<double>(r.simulation().step_count() - first_steps) / el : 0.0;
-            const double eta = done > 0 ? el * (1 - done) / done : -1;
+            const double sps = el > 0 ? static_cast<double>(steps_now - first_steps) / el : 0.0;
+            double eta = -1;
+            const double ka_done = r.time_ka() - first_ka;
+            if (ka_done > 0 && work_done > 0) {
+                const double steps_per_ka = static_cast<double>(steps_now - first_steps) / ka_done;
+                const double ka_left = duration - r.time_ka();
+                const double n_end = n_now + std::max(0.0, (n_now - first_discs) / ka_done) * ka_left;
+                eta = el / work_done * steps_per_ka * ka_left * 0.5 * (n_now + n_end);
+            }
             if (bar) {
                 const int w = 30, filled = static_cast<int>(frac * w);
                 std::fprintf(stderr, "\r[%.*s%*s] %6.1f ka %5.1f%%  %6zu discs  %8.0f steps/s  ETA %s ",
                              filled, "##############################", w - filled, "", r.time_ka(), 100 * frac,
                              r.simulation().disc_count(), sps, hms(eta).c_str());
-            } else if (r.time_ka() >= next_log - 1e-9) {
+            } else if (lines && r.time_ka() >= next_log - 1e-9) {
                 // The rate since the last line (the mean since the start hides how the cost grows
                 // with the deposit) and how often the neighbour lists were rebuilt in between.
                 const std::uint64_t steps = r.simulation().step_count(), rebuilds = r.simulation().rebuild_count();

@@ -132,7 +132,18 @@ class DeltaFront(Component):
 
     _unit_agnostic = False      # sedem works in metres and ka (years here); see the docstring
 
-    _time_units = "y"
+    _time_units = "yr"          # UDUNITS' year, as the BMI face (docs/bmi.md)
+
+    _cite_as = """
+    @article{hardy2018gilbert,
+      author = {Hardy, Stuart},
+      title = {Novel discrete element modelling of {G}ilbert-type delta formation in an active
+               tectonic setting---first results},
+      journal = {Basin Research},
+      year = {2018},
+      doi = {10.1111/bre.12309}
+    }
+    """
 
     _info = {
         SEA_LEVEL: {

@@ -6,6 +6,7 @@ Every getter returns a new numpy array (one bulk copy made by the C call); nothi
 refers to the simulator's memory, so arrays stay valid after further steps or after close().
 Discs come in ascending id order in every per-disc array.
 """
+import errno
 import os
 from dataclasses import dataclass
 
@@ -107,6 +108,14 @@ class AreaBalance:
     last_supplied_m2: float
     last_placed_m2: float
     last_unplaced_m2: float
+
+
+def _existing(path, what):
+    """os.fspath(path), or FileNotFoundError (errno ENOENT) when nothing is there."""
+    p = os.fspath(path)
+    if not os.path.exists(p):
+        raise FileNotFoundError(errno.ENOENT, f"{what} not found", p)
+    return p
 
 
 def _dataclass_from(cls, struct, **override):
@@ -529,8 +538,8 @@ class Simulation:
     @staticmethod
     def load(path):
         """The simulator saved in a checkpoint (sedem_load): a :class:`Scene` if a scene was
-        saved, else a :class:`Simulation`. A missing, truncated, damaged or foreign file raises
-        InvalidArgumentError naming it."""
+        saved, else a :class:`Simulation`. A missing file raises FileNotFoundError; a truncated,
+        damaged or foreign one InvalidArgumentError naming it."""
         return load(path)
 
     def surface_profile(self, x):
@@ -555,9 +564,9 @@ class Scene(Simulation):
 
     @classmethod
     def from_file(cls, path):
-        """A scene simulator from a YAML scene file (str or os.PathLike). A missing or unreadable
-        file raises InvalidArgumentError naming the path."""
-        return cls._adopt(capi.create_from_scene_file(text("path", os.fspath(path))))
+        """A scene simulator from a YAML scene file (str or os.PathLike). A missing file raises
+        FileNotFoundError, an unreadable or bad one InvalidArgumentError naming the path."""
+        return cls._adopt(capi.create_from_scene_file(text("path", _existing(path, "scene file"))))
 
     @classmethod
     def from_text(cls, yaml, name="<text>"):
@@ -665,10 +674,11 @@ class Scene(Simulation):
 def load(path):
     """The simulator saved in the checkpoint at path by :meth:`Simulation.save` (sedem_load): a
     :class:`Scene` if a scene was saved, else a :class:`Simulation`, with the saved thread count.
-    A missing, truncated, damaged or foreign file raises InvalidArgumentError naming it."""
+    A missing file raises FileNotFoundError; a truncated, damaged or foreign one
+    InvalidArgumentError naming it."""
     from .errors import WrongOrderError
 
-    handle = capi.load(text("path", os.fspath(path)))
+    handle = capi.load(text("path", _existing(path, "checkpoint")))
     try:
         capi.scene_get_time(handle)
     except WrongOrderError:
