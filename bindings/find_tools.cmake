@@ -4,7 +4,8 @@
 # SEDEM_PYTHON_TOOLS_MISSING with what is missing.
 
 # Python: the project's environment (.venv, made by scripts/install-deps.sh) unless told otherwise.
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+# (A pip build, SKBUILD, names the interpreter it builds for.)
+if(NOT DEFINED Python3_EXECUTABLE AND NOT SKBUILD AND EXISTS ${PROJECT_SOURCE_DIR}/.venv/bin/python)
   set(Python3_EXECUTABLE ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH
       "Python interpreter of the Python bindings and their tests")
 endif()

@@ -47,7 +47,7 @@ set_target_properties(sedem_python PROPERTIES
 
 # The pure-Python package, copied next to the module.
 set(SEDEM_PY_SOURCES __init__.py errors.py constants.py _convert.py simulation.py analysis.py calibration.py bmi.py
-  landlab.py ensemble.py)
+  landlab.py ensemble.py _cli.py)
 set(_copied "")
 foreach(f IN LISTS SEDEM_PY_SOURCES)
   add_custom_command(OUTPUT ${SEDEM_PY_PACKAGE_DIR}/${f}

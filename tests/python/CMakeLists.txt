@@ -14,6 +14,12 @@ foreach(suite simulation errors scene sync ensemble)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300)
 endforeach()
+# `pip install .` from the source tree into a fresh venv (pyproject.toml, scikit-build-core from
+# PyPI): the package works without this build tree.
+add_test(NAME python_wheel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_wheel.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wheel_check
+                 ${Python3_EXECUTABLE})
+set_tests_properties(python_wheel PROPERTIES TIMEOUT 1500 PASS_REGULAR_EXPRESSION "check_wheel: passed")
 add_test(NAME python_install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE}
                  ${SEDEM_PYTHON_INSTALL_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_check)
