@@ -267,6 +267,10 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %ignore SEDEM_STRAIN_RESERVED_MAX_;
 %ignore SEDEM_TRAJECTORY_RESERVED_MIN_;
 %ignore SEDEM_TRAJECTORY_RESERVED_MAX_;
+%ignore SEDEM_ACCURACY_RESERVED_MIN_;
+%ignore SEDEM_ACCURACY_RESERVED_MAX_;
+%ignore SEDEM_RECORD_RESERVED_MIN_;
+%ignore SEDEM_RECORD_RESERVED_MAX_;
 %ignore SEDEM_INSTABILITY_RESERVED_MAX_;
 %ignore sedem_add_polyline;
 %ignore sedem_add_elements;

@@ -154,7 +154,10 @@ typedef struct sedem_options {
 typedef enum sedem_accuracy {
     SEDEM_ACCURACY_DRAFT = 0,
     SEDEM_ACCURACY_STANDARD = 1,
-    SEDEM_ACCURACY_REFERENCE = 2
+    SEDEM_ACCURACY_REFERENCE = 2,
+    /* Reserved, never valid (see sedem_status). */
+    SEDEM_ACCURACY_RESERVED_MIN_ = -0x7fffffff - 1,
+    SEDEM_ACCURACY_RESERVED_MAX_ = 0x7fffffff
 } sedem_accuracy;
 
 /* Set the numerical knobs of *options to a preset (now: time_step_safety); every other field,
@@ -590,7 +593,10 @@ typedef enum sedem_disc_record {
                                                   package settled (cumulative_strain effect) */
     SEDEM_RECORD_CUMULATIVE_DILATION = 6,      /* det F - 1 since then (cumulative_strain) */
     SEDEM_RECORD_CUMULATIVE_ROTATION = 7,      /* rad, counter-clockwise + (cumulative_strain) */
-    SEDEM_RECORD_COUNT = 8
+    SEDEM_RECORD_COUNT = 8,
+    /* Reserved, never valid (see sedem_status). */
+    SEDEM_RECORD_RESERVED_MIN_ = -0x7fffffff - 1,
+    SEDEM_RECORD_RESERVED_MAX_ = 0x7fffffff
 } sedem_disc_record;
 
 /* One record of every disc, ascending id order, into out[length] (*needed = disc count). Discs the

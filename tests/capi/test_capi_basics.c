@@ -167,6 +167,11 @@ static void test_options_set_accuracy(void **state) {
     }
     before = o;
     ASSERT_FAIL(NULL, sedem_options_set_accuracy(&o, (sedem_accuracy)3), SEDEM_ERR_INVALID_ARGUMENT, "unknown preset 3");
+    /* Any int is a valid value of the enum (its reserved range), refused as a preset. */
+    ASSERT_FAIL(NULL, sedem_options_set_accuracy(&o, (sedem_accuracy)-7), SEDEM_ERR_INVALID_ARGUMENT, "unknown preset -7");
+    ASSERT_FAIL(NULL, sedem_options_set_accuracy(&o, SEDEM_ACCURACY_RESERVED_MAX_), SEDEM_ERR_INVALID_ARGUMENT, "unknown preset");
+    assert_int_equal(sizeof(sedem_accuracy), sizeof(int));
+    assert_int_equal(sizeof(sedem_disc_record), sizeof(int));
     assert_memory_equal(&before, &o, sizeof o);
     o.struct_size = 4;
     ASSERT_FAIL(NULL, sedem_options_set_accuracy(&o, SEDEM_ACCURACY_DRAFT), SEDEM_ERR_INVALID_ARGUMENT, "struct_size");
