@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <cstdio>
 #include <sstream>
 
 #include "core/simulation.hpp"  // kMaxThreads
@@ -11,6 +12,30 @@
 namespace sedem::scene {
 
 namespace {
+
+// Control characters of the file's values (a terminal escape sequence in a name, say) as \xNN,
+// C1 controls in UTF-8 (C2 80 to C2 9F) included: a message is printed, and must not drive the
+// terminal it is printed on.
+std::string escape_controls(const std::string &s) {
+    std::string out;
+    out.reserve(s.size());
+    char buf[8];
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const auto c = static_cast<unsigned char>(s[k]);
+        const bool c1 = c == 0xC2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) >= 0x80 &&
+                        static_cast<unsigned char>(s[k + 1]) <= 0x9F;
+        if (c < 0x20 || c == 0x7F) {
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        } else if (c1) {
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(s[++k]));
+            out += buf;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out;
+}
 
 std::string location_text(const std::string &file, int line, int column, const std::string &path,
                           const std::string &detail) {
@@ -448,12 +473,12 @@ std::size_t edit_distance(const std::string &a, const std::string &b) {
 
 SceneError::SceneError(sedem_status s, std::string file_, int line_, int column_, std::string key_path_,
                        std::string detail_)
-    : Error(s, location_text(file_, line_, column_, key_path_, detail_)),
+    : Error(s, escape_controls(location_text(file_, line_, column_, key_path_, detail_))),
       file(std::move(file_)),
       line(line_),
       column(column_),
-      key_path(std::move(key_path_)),
-      detail(std::move(detail_)) {}
+      key_path(escape_controls(key_path_)),
+      detail(escape_controls(detail_)) {}
 
 std::optional<SceneIssue> check_scene(const SceneSpec &spec) { return Checker(spec).run(); }
 

@@ -348,6 +348,24 @@ TEST(SceneErrors, TheIssuesExampleMessage) {
     }
 }
 
+// A value from the file is quoted with its control characters escaped: a message must not drive
+// the terminal it is printed on.
+TEST(SceneErrors, ControlCharactersAreEscapedInMessages) {
+    std::string t = base;
+    const std::size_t at = t.find("supply:\n");
+    ASSERT_NE(at, std::string::npos);
+    t.replace(at, 8, "supply:\n  material: \"sed\\e[31mred\\u009b\"\n");
+    try {
+        parse_scene_text(t, "esc.yaml");
+        FAIL() << "an unknown material was accepted";
+    } catch (const Error &e) {
+        const std::string m = e.what();
+        EXPECT_EQ(m.find('\x1b'), std::string::npos) << m;
+        EXPECT_EQ(m.find("\xc2\x9b"), std::string::npos) << m;
+        EXPECT_NE(m.find("sed\\x1b[31mred\\u009b"), std::string::npos) << m;
+    }
+}
+
 TEST(SceneErrors, WholeFileProblems) {
     auto message = [](const std::string &text) {
         try {
