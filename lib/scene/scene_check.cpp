@@ -417,6 +417,12 @@ class Checker {
         if (u.package_interval_ka > s_.time.duration_ka)
             return fail_at("supply.package_interval_ka", "is longer than the run (time.duration_ka = ",
                            s_.time.duration_ka, "): no package would be added");
+        // Package indices are ints, and a run of more packages than this never ends in practice.
+        constexpr double max_packages = 1e7;
+        if (s_.time.duration_ka / u.package_interval_ka > max_packages)
+            return fail_at("supply.package_interval_ka", "adds ", std::ceil(s_.time.duration_ka / u.package_interval_ka),
+                           " packages over the run (time.duration_ka = ", s_.time.duration_ka, "); at most ",
+                           max_packages);
         if (radius(u.radius)) return true;
         if (u.material.empty())
             return fail_at("supply.material", "must name a material (materials: ", join(material_names()), ")");
