@@ -153,9 +153,33 @@ int Simulation::add_polyline(int b, const double *xy, std::size_t n_points, bool
         std::int32_t next = k + 1 < nseg ? id + 1 : (closed ? first : -1);
         segments_.push(b, xy[2 * a], xy[2 * a + 1], xy[2 * c], xy[2 * c + 1], prev, next, bd);
     }
+    if (!closed) join_polyline_ends(b, first, first + static_cast<std::int32_t>(nseg) - 1);
     lists_valid_ = false;
     forces_valid_ = false;
     return first;
+}
+
+void Simulation::join_polyline_ends(int b, std::int32_t first, std::int32_t last) {
+    // A polyline of the same body that continues one added before, head to tail (it starts where
+    // that one ends, or ends where that one starts), shares that vertex: linked, the vertex is
+    // owned by one segment and a disc on it feels one contact, as on a vertex inside a polyline.
+    // (Two polylines that both start or both end at a point, or of different bodies, keep both caps.)
+    Segments &sg = segments_;
+    auto same = [](double p, double q) { return std::fabs(p - q) <= 1e-12 * (1.0 + std::fabs(p) + std::fabs(q)); };
+    auto link = [&](std::int32_t from, std::int32_t to) {  // from's end b is to's start a
+        sg.next[from] = to;
+        sg.has_next[from] = 1.0;
+        sg.prev[to] = from;
+        sg.has_prev[to] = 1.0;
+        sg.pred[to] = static_cast<std::uint32_t>(from);
+    };
+    for (std::int32_t s = 0; s < first; ++s) {
+        if (sg.body[s] != b || sg.radius[s] != 0.0) continue;
+        if (sg.prev[first] < 0 && sg.next[s] < 0 && same(sg.bx[s], sg.ax[first]) && same(sg.by[s], sg.ay[first]))
+            link(s, first);
+        if (sg.next[last] < 0 && sg.prev[s] < 0 && same(sg.ax[s], sg.bx[last]) && same(sg.ay[s], sg.by[last]))
+            link(last, s);
+    }
 }
 
 int Simulation::add_elements(int b, const double *xy, const double *radii, std::size_t n) {

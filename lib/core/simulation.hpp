@@ -191,6 +191,7 @@ private:
     bool check_state(double speed_ref, Instability &found, double &speed_max) const;
     double max_speed() const;
     void rebuild();
+    void join_polyline_ends(int body, std::int32_t first, std::int32_t last);
     static void walk_options(StateArchive &a, SimulationOptions &o);
     void walk_state(StateArchive &a);  // saves or loads (a.loading()) every stored member
     // Bonds: rows of their discs looked up again (bonds of discs no longer present dropped) and

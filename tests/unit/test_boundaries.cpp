@@ -50,6 +50,26 @@ TEST(Boundaries, SharedVertexFeltOnce) {
     }
 }
 
+// The same when the two segments are separate polylines of one body joined head to tail, in
+// either order of adding them.
+TEST(Boundaries, PolylinesJoinedHeadToTailShareTheirVertex) {
+    for (int order : {0, 1}) {
+        Simulation s(options(effect::normal_dashpot));
+        const double kn = 1e7, r = 1.0;
+        s.add_material(material(kn, 2e6, 0.5, 0.7));
+        const int b = s.add_body(0.5);
+        const double left[] = {-10, 0, 0, 0}, right[] = {0, 0, 10, 0};
+        s.add_polyline(b, order == 0 ? left : right, 2, false);
+        s.add_polyline(b, order == 0 ? right : left, 2, false);
+        add_disc(s, 0.0, r, r);
+        s.advance(3.0);
+        const double overlap = r - s.particles().y[0];
+        const double expected = disc_mass(r) * 9.81 / kn;
+        EXPECT_NEAR(overlap, expected, 1e-3 * expected) << "order " << order;
+        EXPECT_EQ(s.diagnostics().boundary_contacts, 1u) << "order " << order;
+    }
+}
+
 // A disc in a concave corner touches both segments.
 TEST(Boundaries, ConcaveCornerTouchesBoth) {
     Simulation s(options(effect::normal_dashpot));
