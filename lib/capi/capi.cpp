@@ -1037,6 +1037,9 @@ SEDEM_API sedem_status sedem_strain_between(size_t n_ref, const uint64_t *ref_id
         const char *fn = "sedem_strain_between";
         require_states(fn, n_ref, ref_ids, ref_xy, n_cur, cur_ids, cur_xy);
         const auto opt = strain_options(fn, options);
+        if (n_cur > SIZE_MAX / SEDEM_STRAIN_COMPONENT_COUNT)
+            sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, fn, ": n_cur ", n_cur, " is too large (its ",
+                        SEDEM_STRAIN_COMPONENT_COUNT, " values per disc overflow size_t)");
         require_buffer(fn, out, length, n_cur * SEDEM_STRAIN_COMPONENT_COUNT, needed);
         in_context(fn, [&] {
             const auto v = sedem::analysis::incremental_strain({n_ref, ref_ids, ref_xy}, {n_cur, cur_ids, cur_xy}, opt);

@@ -123,6 +123,11 @@ static void test_strain_buffer_too_small(void **state) {
     const sedem_strain_options o = strain_opts(1.5);
     static double out[NL * NC + 4];
     size_t needed = 0;
+    /* A count whose values overflow size_t is refused, not wrapped into a small "needed". */
+    needed = 7;
+    ASSERT_FAIL(NULL, sedem_strain_between(NL, l.ref_ids, l.ref_xy, SIZE_MAX / 6 + 1, l.cur_ids, l.cur_xy, &o, out, 1, &needed),
+                SEDEM_ERR_INVALID_ARGUMENT, "too large");
+    assert_int_equal(needed, 7);
     ASSERT_FAIL(NULL, sedem_strain_between(NL, l.ref_ids, l.ref_xy, NL, l.cur_ids, l.cur_xy, &o, NULL, 0, &needed),
                 SEDEM_ERR_BUFFER_TOO_SMALL, "sedem_strain_between");
     assert_int_equal(needed, NL * NC);
