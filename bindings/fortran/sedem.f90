@@ -29,7 +29,7 @@ module sedem
     SEDEM_OK = 0, SEDEM_ERR_NULL_ARGUMENT = 1, SEDEM_ERR_INVALID_ARGUMENT = 2, &
     SEDEM_ERR_UNKNOWN_ID = 3, SEDEM_ERR_BUFFER_TOO_SMALL = 4, SEDEM_ERR_WRONG_ORDER = 5, &
     SEDEM_ERR_UNSTABLE_TIME_STEP = 6, SEDEM_ERR_EFFECT_OFF = 7, SEDEM_ERR_OUT_OF_MEMORY = 8, &
-    SEDEM_ERR_INTERNAL = 9, SEDEM_ERR_INSTABILITY = 10
+    SEDEM_ERR_INTERNAL = 9, SEDEM_ERR_INSTABILITY = 10, SEDEM_ERR_CANCELLED = 11
 
   ! ---- effects (bits of sedem_options%effects) ----------------------------------------------
   integer(c_int32_t), parameter, public :: &
@@ -278,7 +278,7 @@ module sedem
   public :: sedem_step, sedem_advance, sedem_get_time, sedem_get_step_count
   public :: sedem_diagnostics_init, sedem_get_diagnostics, sedem_package_init, sedem_add_package
   public :: sedem_create_from_scene_file, sedem_create_from_scene_text, sedem_scene_run_until
-  public :: sedem_save, sedem_load
+  public :: sedem_save, sedem_load, sedem_set_cancel_callback
   public :: sedem_run_file_create, sedem_run_file_write, sedem_run_file_close, sedem_run_file_get_snapshot_count
   public :: sedem_run_file_last_error, SEDEM_RUN_FILE_VTK_SERIES
   public :: sedem_scene_get_time, sedem_scene_get_sea_level, sedem_scene_get_deposition_times
@@ -945,6 +945,15 @@ module sedem
       import :: c_ptr, c_int, c_size_t
       type(c_ptr), value :: file
       integer(c_size_t), intent(out) :: count
+      integer(c_int) :: status
+    end function
+    ! A host's cancel test: fn is a bind(C) function of (type(c_ptr), value :: user) returning
+    ! integer(c_int), nonzero to stop (sedem.h).
+    function sedem_set_cancel_callback(sim, fn, user) bind(C, name="sedem_set_cancel_callback") result(status)
+      import :: c_ptr, c_funptr, c_int
+      type(c_ptr), value :: sim
+      type(c_funptr), value :: fn
+      type(c_ptr), value :: user
       integer(c_int) :: status
     end function
     ! Checkpoint and restart: the whole state to an HDF5 file and back (sedem.h).

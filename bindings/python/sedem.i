@@ -273,6 +273,8 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %ignore SEDEM_RECORD_RESERVED_MAX_;
 %ignore SEDEM_INSTABILITY_RESERVED_MAX_;
 %ignore sedem_add_polyline;
+/* A C function pointer: a Python host interrupts with Ctrl-C between its own calls instead. */
+%ignore sedem_set_cancel_callback;
 %ignore sedem_add_elements;
 %ignore sedem_add_discs;
 %ignore sedem_add_bonds;

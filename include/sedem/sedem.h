@@ -66,6 +66,8 @@ typedef enum sedem_status {
                                         beyond the guard's limits); the simulator was put back to
                                         the last state that passed the guard; see
                                         sedem_get_instability */
+    SEDEM_ERR_CANCELLED = 11,        /* the host's cancel callback asked to stop; the simulator is
+                                        at the whole step it reached (sedem_set_cancel_callback) */
     /* Reserved, never returned: they make the enum span int, so any int a caller passes is a
      * valid value of the type in C++ too. */
     SEDEM_STATUS_RESERVED_MIN_ = -0x7fffffff - 1,
@@ -433,6 +435,15 @@ SEDEM_API sedem_status sedem_get_time_step_limit(const sedem_sim *sim, double *d
  * and evaluates the forces of the current state, so forces and diagnostics describe it (they are
  * otherwise those of the last step, and empty before the first). */
 SEDEM_API sedem_status sedem_step(sedem_sim *sim, uint64_t n);
+
+/* A host's way to stop a long call (sedem_step, sedem_advance, sedem_scene_run_until): fn(user) is
+ * called from the calling thread between steps, at least every 0.1 s of wall time while stepping
+ * (more often for small simulators), and a nonzero return stops the call with SEDEM_ERR_CANCELLED
+ * at the whole step it reached, the state consistent: calling again goes on from there, and a
+ * scene run cancelled and called again is bit for bit the run made without the cancel. fn NULL
+ * removes the callback. */
+typedef int (*sedem_cancel_fn)(void *user);
+SEDEM_API sedem_status sedem_set_cancel_callback(sedem_sim *sim, sedem_cancel_fn fn, void *user);
 
 /* Advance by a model time (s) > 0, landing exactly on now + duration: full steps, then one
  * shorter step for the remainder. */

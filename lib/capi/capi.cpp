@@ -178,6 +178,7 @@ SEDEM_API const char *sedem_status_name(sedem_status s) {
         case SEDEM_ERR_OUT_OF_MEMORY: return "SEDEM_ERR_OUT_OF_MEMORY";
         case SEDEM_ERR_INTERNAL: return "SEDEM_ERR_INTERNAL";
         case SEDEM_ERR_INSTABILITY: return "SEDEM_ERR_INSTABILITY";
+        case SEDEM_ERR_CANCELLED: return "SEDEM_ERR_CANCELLED";
         default: break;
     }
     return "SEDEM_STATUS_UNKNOWN";
@@ -1540,6 +1541,14 @@ SEDEM_API sedem_status sedem_run_file_get_snapshot_count(const sedem_run_file *f
     return run_file_guard(file, [&] {
         if (!count) sedem::fail(SEDEM_ERR_NULL_ARGUMENT, "sedem_run_file_get_snapshot_count: count is NULL");
         *count = file->writer->snapshot_count();
+    });
+}
+
+SEDEM_API sedem_status sedem_set_cancel_callback(sedem_sim *sim, sedem_cancel_fn fn, void *user) {
+    SEDEM_HANDLE("sedem_set_cancel_callback");
+    return guard(sim, [&] {
+        if (fn) sim->sim.set_cancel([fn, user] { return fn(user) != 0; });
+        else sim->sim.set_cancel({});
     });
 }
 

@@ -3,6 +3,7 @@
 #include "core/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <numeric>
@@ -1209,8 +1210,32 @@ bool Simulation::check_state(double speed_ref, Instability &f, double &speed_max
     return true;
 }
 
+void Simulation::poll_cancel(double chunk_seconds, std::uint64_t chunk_steps) {
+    // The next chunk takes about half the poll interval at the rate of this one.
+    const double per_step = chunk_seconds / static_cast<double>(std::max<std::uint64_t>(chunk_steps, 1));
+    const double want = per_step > 0 ? 0.5 * cancel_poll_s_ / per_step : 1e6;
+    cancel_chunk_ = static_cast<std::uint64_t>(std::clamp(want, 1.0, 1e6));
+    cancel_since_ += chunk_seconds;
+    if (cancel_since_ < 0.5 * cancel_poll_s_) return;  // a small simulator's chunks are short
+    cancel_since_ = 0.0;
+    if (cancel_())
+        fail(SEDEM_ERR_CANCELLED, "cancelled by the host at step ", steps_, " (t = ", time_, " s)");
+}
+
 void Simulation::run(std::uint64_t n, double dt) {
     const std::uint64_t every = opt_.guard_interval_steps;
+    if (cancel_ && n > 0 && (every == 0 || p_.size() == 0)) {
+        // Unguarded, in chunks between polls of the host's cancel test.
+        std::uint64_t done = 0;
+        while (done < n) {
+            const std::uint64_t chunk = std::min(cancel_chunk_, n - done);
+            const auto t0 = std::chrono::steady_clock::now();
+            run_unguarded(chunk, dt);
+            done += chunk;
+            poll_cancel(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), chunk);
+        }
+        return;
+    }
     if (every == 0 || n == 0 || p_.size() == 0) {
         run_unguarded(n, dt);
         return;
@@ -1232,7 +1257,9 @@ void Simulation::run(std::uint64_t n, double dt) {
     save_checkpoint(good);
     std::uint64_t done = 0;
     while (done < n) {
-        const std::uint64_t chunk = std::min(every, n - done);
+        // With a cancel test, chunks end at its polls too (a check more often changes no result).
+        const std::uint64_t chunk = std::min(cancel_ ? std::min(every, cancel_chunk_) : every, n - done);
+        const auto t_chunk = std::chrono::steady_clock::now();
         found = Instability{};
         bool ok = true;
         in_guarded_run_ = true;
@@ -1271,6 +1298,7 @@ void Simulation::run(std::uint64_t n, double dt) {
         }
         done += chunk;
         speed_ref = speed_now;
+        if (cancel_) poll_cancel(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_chunk).count(), chunk);
         if (done < n) save_checkpoint(good);
     }
 }

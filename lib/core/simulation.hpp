@@ -156,6 +156,11 @@ public:
     static std::unique_ptr<Simulation> load_state(StateArchive &a, int threads = -1);
     void restore_state(StateArchive &a);
 
+    // A host's cancel test (sedem_set_cancel_callback): polled between steps at least every
+    // poll_s of wall time while stepping; true stops the stepping call with SEDEM_ERR_CANCELLED
+    // at the whole step reached. Empty: never polled.
+    void set_cancel(std::function<bool()> cancel, double poll_s = 0.1) { cancel_ = std::move(cancel); cancel_poll_s_ = poll_s; }
+
     // For stability tests only: step with a time step the limit check would refuse.
     void step_unchecked(std::uint64_t n, double dt);
 
@@ -249,6 +254,12 @@ private:
     std::vector<WallHistory> hist_walls_;
     Instability instability_;
     bool in_guarded_run_ = false;  // rebuild() reports a non-finite disc instead of removing it
+    std::function<bool()> cancel_;
+    double cancel_poll_s_ = 0.1;
+    // Steps per chunk between polls, adapted so that a chunk takes about half the poll interval.
+    std::uint64_t cancel_chunk_ = 1;
+    double cancel_since_ = 0.0;  // wall seconds stepped since the host's test was last called
+    void poll_cancel(double chunk_seconds, std::uint64_t chunk_steps);
     mutable std::vector<std::uint32_t> id_order_;
     mutable bool id_order_valid_ = false;
 

@@ -471,6 +471,16 @@ void DeltaRun::place_package(int k) {
                          res.complete ? 0.0 : req.area - res.area_placed});
 }
 
+void DeltaRun::finish_settle() {
+    set_motion(false, t_ka_);
+    if (settle_end_s_ > sim_->time()) sim_->advance_to(settle_end_s_, true);
+    settle_end_s_ = NAN;
+    base_model_s_ = sim_->time();
+    base_ka_ = t_ka_;
+    if (sim_->effects() & effect::bonds) bond_after_settle();
+    if (cumulative_) update_cumulative_strain();
+}
+
 void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_output) {
     const double duration = spec_.time.duration_ka;
     if (!(t_end <= duration + kEps)) fail(SEDEM_ERR_INVALID_ARGUMENT, "run_until: ", t_end, " ka is beyond the duration ", duration, " ka");
@@ -486,6 +496,10 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
     };
     const double window = spec_.analysis.strain_window_ka;
     while (true) {
+        if (!std::isnan(settle_end_s_)) {  // a settle pause a cancelled call left unfinished
+            finish_settle();
+            continue;
+        }
         if (strain_tracking_) capture_strain_reference();  // before a package placed at the same time
         const double t_pkg = next_package_ * interval;
         const bool package_due = std::fabs(t_pkg - t_ka_) <= kEps && t_pkg < duration - kEps;
@@ -500,11 +514,8 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
             place_package(next_package_++);
             settling_ = true;
             set_motion(false, t_ka_);
-            if (spec_.time.settle_model_seconds > 0) sim_->advance_to(sim_->time() + spec_.time.settle_model_seconds, true);
-            base_model_s_ = sim_->time();
-            base_ka_ = t_ka_;
-            if (sim_->effects() & effect::bonds) bond_after_settle();
-            if (cumulative_) update_cumulative_strain();
+            settle_end_s_ = sim_->time() + spec_.time.settle_model_seconds;
+            finish_settle();
             continue;
         }
         if (t_ka_ >= t_end - kEps) break;
@@ -650,6 +661,7 @@ void DeltaRun::walk(StateArchive &a) {
     a.value("run/next_package", next_package_);
     a.value("run/base_model_time_s", base_model_s_);
     a.value("run/base_time_ka", base_ka_);
+    a.value("run/settle_end_s", settle_end_s_);
     a.value("run/settling", settling_);
     a.value("run/sea_level_held", sea_level_held_);
     a.value("run/sea_level_held_m", sea_level_held_m_);
@@ -821,11 +833,24 @@ void continue_run(DeltaRun &run, io::RunWriter &writer, const std::string &out_d
     const double every = ctl.checkpoint_every_ka;
     double next_checkpoint = every > 0 ? (std::floor(run.time_ka() / every + kEps) + 1) * every : INFINITY;
     double t = run.time_ka();
+    // A stop request also cancels the stepping inside a package interval (polled every 0.1 s), so
+    // Ctrl-C stops at once; the run then stands at a whole step and resumes from there.
+    if (stop_requested) run.simulation().set_cancel(stop_requested);
+    struct Uncancel {
+        Simulation &s;
+        ~Uncancel() { s.set_cancel({}); }
+    } uncancel{run.simulation()};
     while (t < duration - kEps) {
         t = std::min(duration, t + interval);
-        run.run_until(t, write);
+        bool cancelled = false;
+        try {
+            run.run_until(t, write);
+        } catch (const Error &e) {
+            if (e.status != SEDEM_ERR_CANCELLED) throw;
+            cancelled = true;
+        }
         if (progress) progress(run);
-        const bool stop = t < duration - kEps && ((stop_requested && stop_requested()) || t >= ctl.until_ka - kEps);
+        const bool stop = cancelled || (t < duration - kEps && ((stop_requested && stop_requested()) || t >= ctl.until_ka - kEps));
         if (stop) {
             outcome.stopped = true;
             writer.write(run.snapshot(), true);  // what it has, at the time it stopped

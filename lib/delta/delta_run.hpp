@@ -190,6 +190,10 @@ private:
     // geological time: model times of later events are computed from them, not summed step by
     // step, so they are the same however the run was cut into calls.
     double base_model_s_ = 0.0, base_ka_ = 0.0;
+    // The model time a settle pause in progress ends at (NaN: none): a call stopped inside it (a
+    // host's cancel) finishes it first when called again.
+    double settle_end_s_ = NAN;
+    void finish_settle();
     int next_package_ = 0;
     bool settling_ = false;
     double debt_ = 0.0, supplied_ = 0.0, placed_ = 0.0, unplaced_ = 0.0;

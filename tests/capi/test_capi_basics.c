@@ -412,6 +412,7 @@ static void test_null_handle_every_function(void **state) {
         ASSERT_NULL_HANDLE(sedem_get_bond_breaks(NULL, 0, ubuf, buf, buf, buf, ibuf, 1, &sz), "sedem_get_bond_breaks");
     }
     ASSERT_NULL_HANDLE(sedem_save(NULL, "unused.h5"), "sedem_save");
+    ASSERT_NULL_HANDLE(sedem_set_cancel_callback(NULL, NULL, NULL), "sedem_set_cancel_callback");
     {
         sedem_run_file *rf = NULL;
         ASSERT_NULL_HANDLE(sedem_run_file_create(NULL, "unused.h5", 0, &rf), "sedem_run_file_create");

@@ -217,12 +217,40 @@ static void test_run_files(void **state) {
     remove(vtu);
 }
 
+static int cancel_on_third(void *user) {
+    int *calls = (int *)user;
+    return ++*calls >= 3;
+}
+
+/* The cancel callback stops a long advance at a whole step within a few polls (0.1 s each);
+ * without it the call goes on from there. */
+static void test_cancel_callback(void **state) {
+    (void)state;
+    sedem_sim *sim = rotating_pile();
+    int calls = 0;
+    ASSERT_OK(sim, sedem_set_cancel_callback(sim, cancel_on_third, &calls));
+    ASSERT_FAIL(sim, sedem_advance(sim, 1.0e4), SEDEM_ERR_CANCELLED, "cancelled by the host");
+    assert_int_equal(calls, 3);
+    assert_string_equal(sedem_status_name(SEDEM_ERR_CANCELLED), "SEDEM_ERR_CANCELLED");
+    double t = 0;
+    uint64_t steps = 0;
+    ASSERT_OK(sim, sedem_get_time(sim, &t));
+    ASSERT_OK(sim, sedem_get_step_count(sim, &steps));
+    assert_true(t > 0.0 && t < 1.0e4 && steps > 0);
+    ASSERT_OK(sim, sedem_set_cancel_callback(sim, NULL, NULL));
+    ASSERT_OK(sim, sedem_advance(sim, 1.0));
+    ASSERT_OK(sim, sedem_get_time(sim, &t));
+    assert_true(t > 1.0);
+    sedem_destroy(sim);
+}
+
 int capi_run_checkpoint(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_simulator_continues_bitwise),
         cmocka_unit_test(test_scene_continues_bitwise),
         cmocka_unit_test(test_bad_paths_and_files),
         cmocka_unit_test(test_run_files),
+        cmocka_unit_test(test_cancel_callback),
     };
     return cmocka_run_group_tests_name("checkpoint", tests, NULL, NULL);
 }

@@ -227,6 +227,34 @@ TEST(DeltaRun, AreaBalanceAndRecords) {
     }
 }
 
+// A host's cancel test stops run_until at a whole step (inside motion or inside a settle pause);
+// calling again goes on, and the run ends bit for bit as the one never cancelled.
+TEST(DeltaRun, CancelledRunsContinueUnchanged) {
+    scene::SceneSpec s = small_fault_scene();
+    s.supply.area_per_ka = 3000.0;
+    s.supply.radius.min = 10.0;
+    s.supply.radius.max = 15.0;
+    DeltaRun straight(s), cut(s);
+    straight.run_until(60.0);
+    int polls = 0, cancels = 0;
+    cut.simulation().set_cancel([&] { return ++polls % 7 == 0; }, 0.0);  // every 7th poll
+    for (int attempt = 0; attempt < 100000; ++attempt) {
+        try {
+            cut.run_until(60.0);
+            break;
+        } catch (const Error &e) {
+            ASSERT_EQ(e.status, SEDEM_ERR_CANCELLED) << e.what();
+            ++cancels;
+        }
+    }
+    ASSERT_GT(cancels, 20);
+    EXPECT_DOUBLE_EQ(cut.time_ka(), 60.0);
+    const ParticleStore &a = straight.simulation().particles(), &b = cut.simulation().particles();
+    EXPECT_EQ(straight.simulation().step_count(), cut.simulation().step_count());
+    EXPECT_TRUE(a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.id == b.id);
+    EXPECT_EQ(straight.packages().size(), cut.packages().size());
+}
+
 // A host's supply of the last interval, which no package follows, is carried and reported, not
 // dropped: supplied = placed + unplaced + carried, and supplied holds every rate the host set.
 TEST(DeltaRun, HostSupplyOfTheLastIntervalIsCarried) {

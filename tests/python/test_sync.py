@@ -32,11 +32,19 @@ def header_enumerators(header):
     return [name for name in re.findall(r"\b(SEDEM_[A-Z0-9_]+)\s*=", text) if not name.endswith("_")]
 
 
+# C calls the Python module leaves out on purpose (sedem.i ignores them), with the reason.
+NOT_WRAPPED = {
+    "sedem_set_cancel_callback": "takes a C function pointer; a Python host interrupts between its own calls",
+}
+
+
 def test_every_function_is_wrapped(source_dir):
     funcs = header_functions(read(source_dir, "include", "sedem", "sedem.h"))
     assert len(funcs) >= 50
-    missing = [name for name, _, _ in funcs if not hasattr(capi, name[len("sedem_"):])]
+    missing = [name for name, _, _ in funcs if name not in NOT_WRAPPED and not hasattr(capi, name[len("sedem_"):])]
     assert missing == []
+    for name in NOT_WRAPPED:
+        assert f"%ignore {name};" in read(source_dir, "bindings", "python", "sedem.i")
 
 
 def test_handle_calls_report_the_handle_message(source_dir):
@@ -46,7 +54,7 @@ def test_handle_calls_report_the_handle_message(source_dir):
     listed = set(re.findall(r"^%sedem_handle_call\((\w+)\)", interface, flags=re.M))
     funcs = header_functions(read(source_dir, "include", "sedem", "sedem.h"))
     want = [name for name, ret, first in funcs
-            if ret == "sedem_status" and re.match(r"(const\s+)?sedem_sim\s*\*\s*sim$", first)]
+            if ret == "sedem_status" and re.match(r"(const\s+)?sedem_sim\s*\*\s*sim$", first) and name not in NOT_WRAPPED]
     assert len(want) > 25
     missing = [n for n in want if n not in listed and n.replace("sedem_", "sedem_py_", 1) not in listed]
     assert missing == []

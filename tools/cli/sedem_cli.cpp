@@ -16,8 +16,8 @@
 //
 // run: a progress bar shows geological time, percent, discs, steps per second and the time left;
 // --log (or a stderr that is not a terminal) prints a log line every tenth of the run instead,
-// --quiet neither. Ctrl-C (or SIGTERM, or --until) stops after
-// the current package, writes what the run has and a checkpoint; `sedem resume DIR` continues it,
+// --quiet neither. Ctrl-C or SIGTERM stops within 0.1 s at a whole step (--until at a package),
+// writes what the run has and a checkpoint; `sedem resume DIR` continues it,
 // the run file ending as if the run had never stopped.
 // analyse: measures the surface profile and the delta front (shoreline, brink, toe, foreset dip)
 // of every snapshot of a run file with the settings of the scene stored in it, with --write stores

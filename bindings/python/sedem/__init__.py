@@ -22,7 +22,7 @@ from .analysis import (Failure, Front, classify_trajectory, measure_failure_dept
 from .calibration import calibrate_biaxial, calibrate_repose
 from .constants import (Accuracy, DiscRecord, Effect, FailureFlag, Field, FrontFlag, InstabilityCause,
                         Placement, StrainComponent, TrajectoryClass)
-from .errors import (BufferTooSmallError, EffectOffError, InstabilityError, InternalError,
+from .errors import (BufferTooSmallError, CancelledError, EffectOffError, InstabilityError, InternalError,
                      InvalidArgumentError, NullArgumentError, OutOfMemoryError, SedemError,
                      UnknownIdError, UnstableTimeStepError, WrongOrderError)
 from .simulation import AreaBalance, BodyPose, Diagnostics, Instability, PackageResult, RunFile, Scene, Simulation, load
@@ -39,5 +39,5 @@ __all__ = [
     "StrainComponent", "TrajectoryClass", "SedemError", "NullArgumentError",
     "InvalidArgumentError", "UnknownIdError", "BufferTooSmallError", "WrongOrderError",
     "UnstableTimeStepError", "EffectOffError", "OutOfMemoryError", "InternalError",
-    "InstabilityError", "capi", "abi_version", "__version__",
+    "InstabilityError", "CancelledError", "capi", "abi_version", "__version__",
 ]

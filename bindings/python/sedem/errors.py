@@ -12,7 +12,7 @@ Each subclass also derives from the built-in exception closest in meaning, so
 __all__ = [
     "SedemError", "NullArgumentError", "InvalidArgumentError", "UnknownIdError",
     "BufferTooSmallError", "WrongOrderError", "UnstableTimeStepError", "EffectOffError",
-    "OutOfMemoryError", "InternalError", "InstabilityError", "error_from_status",
+    "OutOfMemoryError", "InternalError", "InstabilityError", "CancelledError", "error_from_status",
 ]
 
 
@@ -88,15 +88,20 @@ class InstabilityError(SedemError, RuntimeError):
     status = 10
 
 
+class CancelledError(SedemError, RuntimeError):
+    """SEDEM_ERR_CANCELLED: the host's cancel callback stopped the call at a whole step."""
+    status = 11
+
+
 _CLASSES = {cls.status: cls for cls in (
     NullArgumentError, InvalidArgumentError, UnknownIdError, BufferTooSmallError,
     WrongOrderError, UnstableTimeStepError, EffectOffError, OutOfMemoryError, InternalError,
-    InstabilityError)}
+    InstabilityError, CancelledError)}
 _NAMES = {
     1: "SEDEM_ERR_NULL_ARGUMENT", 2: "SEDEM_ERR_INVALID_ARGUMENT", 3: "SEDEM_ERR_UNKNOWN_ID",
     4: "SEDEM_ERR_BUFFER_TOO_SMALL", 5: "SEDEM_ERR_WRONG_ORDER",
     6: "SEDEM_ERR_UNSTABLE_TIME_STEP", 7: "SEDEM_ERR_EFFECT_OFF", 8: "SEDEM_ERR_OUT_OF_MEMORY",
-    9: "SEDEM_ERR_INTERNAL", 10: "SEDEM_ERR_INSTABILITY",
+    9: "SEDEM_ERR_INTERNAL", 10: "SEDEM_ERR_INSTABILITY", 11: "SEDEM_ERR_CANCELLED",
 }
 
 
