@@ -909,9 +909,11 @@ std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::str
 
 std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
                                      const std::function<void(const DeltaRun &)> &progress,
-                                     const std::function<bool()> &stop_requested, RunControl ctl, RunOutcome *outcome) {
+                                     const std::function<bool()> &stop_requested, RunControl ctl, RunOutcome *outcome,
+                                     const std::function<void(const DeltaRun &)> &on_loaded) {
     double every = 0.0;
     auto run = load_checkpoint(checkpoint_path(out_dir), threads, &every);
+    if (on_loaded) on_loaded(*run);
     if (ctl.checkpoint_every_ka < 0) ctl.checkpoint_every_ka = every;
     if (!std::isfinite(ctl.checkpoint_every_ka))
         fail(SEDEM_ERR_INVALID_ARGUMENT, "checkpoint interval (ka) must be finite and >= 0 (0: none), got ", ctl.checkpoint_every_ka);

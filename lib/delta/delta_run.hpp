@@ -242,10 +242,12 @@ std::unique_ptr<DeltaRun> run_scene(const scene::SceneSpec &spec, const std::str
 // Continue the run in out_dir from its checkpoint: its run file keeps the snapshots up to the
 // checkpoint's time and gains the rest, bitwise as if the run had not stopped. threads: the
 // scene's (-1) or this count.
+// on_loaded(run) is called once the checkpoint is loaded, before the run goes on.
 std::unique_ptr<DeltaRun> resume_run(const std::string &out_dir, int threads,
                                      const std::function<void(const DeltaRun &)> &progress = {},
                                      const std::function<bool()> &stop_requested = {},
-                                     RunControl control = {-1.0, INFINITY}, RunOutcome *outcome = nullptr);
+                                     RunControl control = {-1.0, INFINITY}, RunOutcome *outcome = nullptr,
+                                     const std::function<void(const DeltaRun &)> &on_loaded = {});
 
 // The checkpoint of a run directory, and a delta run saved to and loaded from a checkpoint file
 // (kind "scene"; control/checkpoint_every_ka records the interval run_scene used).

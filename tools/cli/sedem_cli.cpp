@@ -646,14 +646,13 @@ int main(int argc, char **argv) {
         if (resuming) {
             if (!*resume_every) ctl.checkpoint_every_ka = -1.0;  // as the run was started
             // The checkpoint's time, for the progress line, before the run goes on.
-            {
-                auto probe = sedem::delta::load_checkpoint(sedem::delta::checkpoint_path(out_dir), threads);
-                start_ka = probe->time_ka();
-                duration = probe->spec().time.duration_ka;
+            auto loaded = [&](const sedem::delta::DeltaRun &r) {
+                start_ka = r.time_ka();
+                duration = r.spec().time.duration_ka;
                 std::fprintf(stderr, "sedem %s: resuming %s at %.1f ka of %.0f ka\n", sedem::version_string().c_str(),
                              out_dir.c_str(), start_ka, duration);
-            }
-            run = sedem::delta::resume_run(out_dir, threads, progress, stop, ctl, &outcome);
+            };
+            run = sedem::delta::resume_run(out_dir, threads, progress, stop, ctl, &outcome, loaded);
             if (outcome.snapshots_dropped > 0)
                 std::fprintf(stderr, "removed %zu snapshot(s) of %s/run.h5 written after the checkpoint (the interrupted "
                                      "state)\n", outcome.snapshots_dropped, out_dir.c_str());
