@@ -95,7 +95,9 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %exception NAME {
   $action
   if (result != SEDEM_OK) {
-    if (result != SEDEM_PY_ERROR_SET) sedem_py_raise(result, sedem_last_error(arg1));
+    /* A call the interrupt test cancelled keeps the KeyboardInterrupt it set. */
+    if (result != SEDEM_PY_ERROR_SET && !(result == SEDEM_ERR_CANCELLED && PyErr_Occurred()))
+      sedem_py_raise(result, sedem_last_error(arg1));
     SWIG_fail;
   }
 }
@@ -146,6 +148,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %sedem_handle_call(sedem_scene_get_supply_rate)
 %sedem_handle_call(sedem_scene_get_area_balance)
 %sedem_handle_call(sedem_save)
+%sedem_handle_call(sedem_py_enable_interrupts)
 %sedem_handle_call(sedem_scene_set_slip_rate)
 %sedem_handle_call(sedem_scene_get_slip_rate)
 %sedem_handle_call(sedem_scene_set_tilt_rate)
@@ -290,6 +293,7 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %ignore sedem_strain_grid;
 %ignore sedem_classify_trajectory;
 %rename(add_polyline) sedem_py_add_polyline;
+%rename(enable_interrupts) sedem_py_enable_interrupts;
 %rename(add_elements) sedem_py_add_elements;
 %rename(add_discs) sedem_py_add_discs;
 %rename(add_bonds) sedem_py_add_bonds;
@@ -335,7 +339,21 @@ static sedem_status sedem_py_value_error(const char *fn, const char *what, size_
 %include "sedem/sedem.h"
 
 /* ---- shims: the calls whose arrays do not pair a pointer with its own length ------------------ */
+%{
+/* The cancel test every simulator made from Python gets: Python's signal handlers run (the call
+ * holds the GIL), and a pending exception (Ctrl-C's KeyboardInterrupt) cancels the call. */
+static int sedem_py_check_signals(void *user) {
+    (void)user;
+    return PyErr_CheckSignals() != 0;
+}
+%}
 %inline %{
+/* enable_interrupts(sim): Ctrl-C (any Python signal handler that raises) stops a long call at a
+ * whole step with the handler's exception (sedem_set_cancel_callback). */
+static sedem_status sedem_py_enable_interrupts(sedem_sim *sim) {
+    return sedem_set_cancel_callback(sim, sedem_py_check_signals, NULL);
+}
+
 /* add_polyline(sim, body_id, xy[n, 2], closed) -> first_segment */
 static sedem_status sedem_py_add_polyline(sedem_sim *sim, int32_t body_id, const double *xy,
                                           size_t xy_rows, size_t xy_cols, int closed,

@@ -282,3 +282,33 @@ def test_accuracy_presets_set_the_time_step_factor():
     assert dt(accuracy="draft", time_step_safety=0.2) == pytest.approx(2 * base, rel=1e-12)
     with pytest.raises(ValueError, match="unknown accuracy preset"):
         sedem.Simulation(accuracy="sloppy")
+
+
+def test_ctrl_c_stops_a_long_advance_at_a_whole_step():
+    """A signal whose handler raises (Ctrl-C's KeyboardInterrupt; here SIGALRM from an interval
+    timer, as the call holds the GIL and no Python thread could run) stops a long advance within
+    a few tenths of a second, the simulator consistent and usable."""
+    import signal
+    import time
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    sim = sedem.Simulation(effects=["viscous_damping"], viscous_damping=1.0, domain_min=(-5, -5), domain_max=(5, 5))
+    m = sim.add_material(density=2000, normal_stiffness=1e6, shear_stiffness=2e5, friction=0.5)
+    sim.add_polyline(sim.add_body(0.5), [(-4, 0), (4, 0)])
+    sim.add_discs([(x * 0.25, 0.5) for x in range(-8, 8)], radius=0.1, material=m)
+    old = signal.signal(signal.SIGALRM, interrupt)
+    try:
+        start = time.monotonic()
+        signal.setitimer(signal.ITIMER_REAL, 0.3)
+        with pytest.raises(KeyboardInterrupt):
+            sim.advance(1.0e6)   # hours of stepping without the interrupt
+        assert time.monotonic() - start < 5.0
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+    t = sim.time
+    assert 0.0 < t < 1.0e6
+    sim.advance(0.5)
+    assert sim.time > t

@@ -171,11 +171,13 @@ class Simulation:
             options = dict(options, effects=int(effect_flags(options["effects"])))
         fill_struct(opt, options, "Simulation")
         self._h = capi.create(opt)
+        capi.enable_interrupts(self._h)
 
     @classmethod
     def _adopt(cls, handle):
         obj = cls.__new__(cls)
         obj._h = handle
+        capi.enable_interrupts(handle)
         return obj
 
     # ---- lifetime -------------------------------------------------------------------------
