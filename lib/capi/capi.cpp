@@ -123,37 +123,6 @@ template <class F> sedem_status run_file_guard(const sedem_run_file *f, F &&body
     }
 }
 
-// A snapshot of a plain simulator: its discs (ascending id) and boundary, no deposition records.
-sedem::io::SnapshotData plain_snapshot(const sedem::Simulation &sim, double time_ka, double sea_level_m) {
-    sedem::io::SnapshotData s;
-    s.time_ka = time_ka;
-    s.model_time_s = sim.time();
-    s.sea_level_m = sea_level_m;
-    s.step = sim.step_count();
-    s.discs_lost = sim.lost_count();
-    const sedem::ParticleStore &p = sim.particles();
-    for (std::uint32_t row : sim.id_order()) {
-        s.id.push_back(p.id[row]);
-        s.x.push_back(p.x[row]);
-        s.z.push_back(p.y[row]);
-        s.radius.push_back(p.radius[row]);
-        s.vx.push_back(p.vx[row]);
-        s.vz.push_back(p.vy[row]);
-        s.material.push_back(p.material[row]);
-        s.deposition_time_ka.push_back(NAN);
-        s.package.push_back(-1);
-        s.packet.push_back(-1);
-    }
-    const sedem::Segments &sg = sim.segments();
-    for (std::size_t k = 0; k < sg.size(); ++k) {
-        s.segments.insert(s.segments.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
-        s.segment_body.push_back(sg.body[k]);
-    }
-    if (std::any_of(sg.radius.begin(), sg.radius.end(), [](double r) { return r > 0.0; })) s.segment_radius = sg.radius;
-    for (int b = 0; b < sim.body_count(); ++b) s.body_names.push_back("body " + std::to_string(b));
-    return s;
-}
-
 #define SEDEM_HANDLE(fn) \
     if (!sim) return null_handle(fn)
 
@@ -1512,7 +1481,7 @@ SEDEM_API sedem_status sedem_run_file_write(sedem_run_file *file, const sedem_si
             if (!std::isfinite(time_ka) || !std::isfinite(sea_level_m))
                 sedem::fail(SEDEM_ERR_INVALID_ARGUMENT, "sedem_run_file_write: a plain simulator needs a finite time_ka and "
                             "sea_level_m, got ", time_ka, " ka and ", sea_level_m, " m");
-            s = plain_snapshot(sim->sim, time_ka, sea_level_m);
+            s = sedem::delta::snapshot_of(sim->sim, time_ka, sea_level_m);
         }
         file->writer->write(s);
     });

@@ -547,37 +547,48 @@ void DeltaRun::run_until(double t_end, const std::function<void(double)> &on_out
     }
 }
 
-io::SnapshotData DeltaRun::snapshot() const {
+io::SnapshotData snapshot_of(const Simulation &sim, double time_ka, double sea_level_m) {
     io::SnapshotData s;
-    s.time_ka = t_ka_;
-    s.model_time_s = sim_->time();
-    s.sea_level_m = sea_level_at(t_ka_);
-    s.step = sim_->step_count();
-    s.discs_lost = sim_->lost_count();
-    const ParticleStore &p = sim_->particles();
-    for (std::uint32_t row : sim_->id_order()) {
-        const std::uint64_t id = p.id[row];
-        s.id.push_back(id);
+    s.time_ka = time_ka;
+    s.model_time_s = sim.time();
+    s.sea_level_m = sea_level_m;
+    s.step = sim.step_count();
+    s.discs_lost = sim.lost_count();
+    const ParticleStore &p = sim.particles();
+    for (std::uint32_t row : sim.id_order()) {
+        s.id.push_back(p.id[row]);
         s.x.push_back(p.x[row]);
         s.z.push_back(p.y[row]);
         s.radius.push_back(p.radius[row]);
         s.vx.push_back(p.vx[row]);
         s.vz.push_back(p.vy[row]);
         s.material.push_back(p.material[row]);
-        const DiscRecord rec = id < records_.size() ? records_[id] : DiscRecord{NAN, -1, -1, NAN, NAN};
-        s.deposition_time_ka.push_back(rec.deposition_time_ka);
-        s.package.push_back(rec.package);
-        s.packet.push_back(rec.packet);
-        s.deposition_depth_m.push_back(rec.depth_m);
-        s.deposition_shoreline_distance_m.push_back(rec.shoreline_distance_m);
     }
-    const Segments &sg = sim_->segments();
+    s.deposition_time_ka.assign(s.id.size(), NAN);
+    s.package.assign(s.id.size(), -1);
+    s.packet.assign(s.id.size(), -1);
+    const Segments &sg = sim.segments();
     for (std::size_t k = 0; k < sg.size(); ++k) {
         s.segments.insert(s.segments.end(), {sg.ax[k], sg.ay[k], sg.bx[k], sg.by[k]});
         s.segment_body.push_back(sg.body[k]);
     }
     // Written only when the basement has fixed elements, so files of line basements stay as they were.
     if (std::any_of(sg.radius.begin(), sg.radius.end(), [](double r) { return r > 0.0; })) s.segment_radius = sg.radius;
+    for (int b = 0; b < sim.body_count(); ++b) s.body_names.push_back("body " + std::to_string(b));
+    return s;
+}
+
+io::SnapshotData DeltaRun::snapshot() const {
+    io::SnapshotData s = snapshot_of(*sim_, t_ka_, sea_level_at(t_ka_));
+    for (std::size_t i = 0; i < s.id.size(); ++i) {
+        const std::uint64_t id = s.id[i];
+        const DiscRecord rec = id < records_.size() ? records_[id] : DiscRecord{NAN, -1, -1, NAN, NAN};
+        s.deposition_time_ka[i] = rec.deposition_time_ka;
+        s.package[i] = rec.package;
+        s.packet[i] = rec.packet;
+        s.deposition_depth_m.push_back(rec.depth_m);
+        s.deposition_shoreline_distance_m.push_back(rec.shoreline_distance_m);
+    }
     s.body_names = body_names_;
 
     add_profile_and_front(analysis_, s);

@@ -205,6 +205,11 @@ private:
     std::vector<double> outputs_done_;
 };
 
+// A snapshot of a simulator's discs (ascending id, no deposition records: NaN, -1) and boundary
+// (bodies named "body 0", "body 1", ...) at the geological time and sea level given; a delta run's
+// snapshot() adds its records, names and analysis blocks.
+io::SnapshotData snapshot_of(const Simulation &sim, double time_ka, double sea_level_m);
+
 // The surface profile z(x) (analysis/surface.hpp) of a simulator's discs and segments now, at the
 // n positions x (m).
 void surface_of(const Simulation &sim, std::size_t n, const double *x, double *z);

@@ -384,11 +384,16 @@ TEST(Checkpoint, RunFileSaysHowTheRunEnded) {
     ctl.until_ka = 10.0;
     delta::run_scene(spec, dir + "/stopped", {}, {}, ctl);
     EXPECT_EQ(io::read_metadata(dir + "/stopped/run.h5").status, "stopped at 10 ka");
-    int calls = 0;
-    EXPECT_THROW(delta::run_scene(spec, dir + "/failed", {}, [&]() -> bool {
-                     if (++calls == 2) throw std::runtime_error("the host gave up");
-                     return false;
-                 }),
+    // The stop test is also polled as a cancel test while stepping (every 0.1 s of wall time), so
+    // it throws once the progress callback has seen the run past its 10 ka output, not at a count
+    // of calls that depends on the machine's speed.
+    bool past_output = false;
+    EXPECT_THROW(delta::run_scene(
+                     spec, dir + "/failed", [&](const delta::DeltaRun &r) { past_output = r.time_ka() > 10.0 + 1e-9; },
+                     [&]() -> bool {
+                         if (past_output) throw std::runtime_error("the host gave up");
+                         return false;
+                     }),
                  std::runtime_error);
     EXPECT_EQ(io::read_metadata(dir + "/failed/run.h5").status, "failed: the host gave up");
     EXPECT_EQ(io::snapshot_count(dir + "/failed/run.h5"), 1u);  // the snapshot at 10 ka, complete
